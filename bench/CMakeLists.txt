@@ -1,0 +1,18 @@
+find_package(benchmark REQUIRED)
+find_package(embree 3 QUIET)
+
+file(GLOB BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+if(NOT BENCH_SOURCES)
+  return()
+endif()
+add_executable(kdtrace_bench ${BENCH_SOURCES})
+target_link_libraries(kdtrace_bench PRIVATE kdtrace_engine benchmark::benchmark)
+target_compile_definitions(kdtrace_bench PRIVATE
+  KDTRACE_ASSETS_DIR="${PROJECT_SOURCE_DIR}/../shared/assets")
+if(embree_FOUND)
+  target_link_libraries(kdtrace_bench PRIVATE embree)
+  target_compile_definitions(kdtrace_bench PRIVATE KDTRACE_HAVE_EMBREE=1)
+  message(STATUS "Embree ${embree_VERSION} found: benchmarks compare against it")
+endif()
+kdtrace_warnings(kdtrace_bench)
+set_target_properties(kdtrace_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)

@@ -1,0 +1,32 @@
+find_package(glm REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(TinyGLTF REQUIRED)
+find_package(tinyobjloader REQUIRED)
+find_package(OpenImageIO 2.4 REQUIRED)
+
+# Debian 12's OpenImageIO target names /usr/include/opencv4, which nothing installs: drop it.
+foreach(prop INTERFACE_INCLUDE_DIRECTORIES INTERFACE_SYSTEM_INCLUDE_DIRECTORIES)
+  get_target_property(dirs OpenImageIO::OpenImageIO ${prop})
+  if(dirs)
+    list(FILTER dirs EXCLUDE REGEX "opencv")
+    set_target_properties(OpenImageIO::OpenImageIO PROPERTIES ${prop} "${dirs}")
+  endif()
+endforeach()
+
+file(GLOB ENGINE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+add_library(kdtrace_engine STATIC ${ENGINE_SOURCES})
+target_include_directories(kdtrace_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(kdtrace_engine
+  PUBLIC kdtree glm::glm Threads::Threads
+  PRIVATE nlohmann_json::nlohmann_json TinyGLTF::TinyGLTF tinyobjloader::tinyobjloader
+          OpenImageIO::OpenImageIO)
+target_compile_definitions(kdtrace_engine PUBLIC
+  KDTRACE_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes")
+kdtrace_warnings(kdtrace_engine)
+
+file(GLOB CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
+add_executable(kdtrace ${CLI_SOURCES})
+target_link_libraries(kdtrace PRIVATE kdtrace_engine CLI11::CLI11)
+kdtrace_warnings(kdtrace)
+set_target_properties(kdtrace PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)

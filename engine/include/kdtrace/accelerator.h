@@ -1,0 +1,36 @@
+// The tracer asks closest-hit and any-hit questions through this interface and does not care
+// which structure answers them.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "kdtree/geometry.h"
+#include "kdtree/triangle_intersect.h"
+
+namespace kdtrace {
+
+class Accelerator {
+ public:
+  virtual ~Accelerator() = default;
+  /// Closest hit with t in [tMin, tMax]; Hit::prim is the index into the triangle list it was built on.
+  virtual kdt::Hit intersect(const kdt::Ray& ray, float tMin, float tMax) const = 0;
+  /// Any hit with t in [tMin, tMax] (shadow rays stop at the first blocker).
+  virtual bool occluded(const kdt::Ray& ray, float tMin, float tMax) const = 0;
+  virtual std::string name() const = 0;
+  virtual double buildSeconds() const = 0;
+};
+
+enum class AcceleratorKind { BruteForce, KdTree };
+
+struct AcceleratorOptions {
+  AcceleratorKind kind = AcceleratorKind::KdTree;
+  kdt::TriangleTest triangleTest = kdt::TriangleTest::Watertight;
+  int threads = 0;  ///< build threads; 0 = all cores
+};
+
+std::unique_ptr<Accelerator> makeAccelerator(std::vector<kdt::Triangle> triangles,
+                                             const AcceleratorOptions& options = {});
+
+}  // namespace kdtrace

@@ -1,0 +1,31 @@
+// Image files through OpenImageIO (the only file of ours that includes it).
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+
+#include <glm/glm.hpp>
+
+#include "kdtrace/render.h"
+#include "kdtrace/scene.h"
+
+namespace kdtrace {
+
+/// Linear [0,1] -> sRGB-encoded 8 bits, clamped.
+std::uint8_t linearToSrgb8(float linear);
+/// The packed 8-bit pixel both renderers show: R in the low byte, then G, B, and A = 255.
+std::uint32_t packRgba8(glm::vec3 linear);
+
+/// Writes `.png` (8-bit sRGB) or `.exr` (linear half/float RGB, plus depth/normal/id channels when
+/// the image has AOVs). Writes a temporary file beside `path` and renames it at the end, so no
+/// half-written file is ever left. Throws InputError naming the path on failure.
+void writeImage(const std::filesystem::path& path, const Image& image);
+
+/// Reads an image for use as a texture: sRGB-encoded 8/16-bit formats are decoded to linear,
+/// float formats (EXR, HDR) taken as linear; grayscale is spread to RGB. Throws InputError.
+Texture readTexture(const std::filesystem::path& path);
+
+/// Reads back an image as linear float RGB (for tests and comparisons). Throws InputError.
+Image readImage(const std::filesystem::path& path);
+
+}  // namespace kdtrace

@@ -1,0 +1,78 @@
+// The tile renderer: primary rays with supersampling, traced by the Whitted integrator on a pool
+// of threads. Every sample's random numbers derive from (seed, pixel, sample index) alone, so an
+// image is bit-identical whatever the thread count or tile order.
+#pragma once
+
+#include <atomic>
+#include <cstdint>
+#include <functional>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "kdtrace/scene.h"
+#include "kdtrace/scene_geometry.h"
+
+namespace kdtrace {
+
+enum class AaPattern { Grid, Jitter, Random };
+
+struct RenderSettings {
+  int width = 0;   ///< 0: the camera's
+  int height = 0;  ///< 0: the camera's
+  int spp = 1;     ///< primary samples per pixel
+  AaPattern aa = AaPattern::Jitter;
+  int maxDepth = 5;  ///< recursion depth of reflection/refraction rays (0: primary rays only)
+  int threads = 0;   ///< 0: all hardware threads
+  std::uint64_t seed = 0;
+  int tileSize = 32;
+  bool aovs = false;  ///< also fill Image::depth, normal and primId
+};
+
+struct RayCounts {
+  std::uint64_t primary = 0, shadow = 0, reflection = 0, refraction = 0;
+  std::uint64_t total() const { return primary + shadow + reflection + refraction; }
+  RayCounts& operator+=(const RayCounts& o) {
+    primary += o.primary;
+    shadow += o.shadow;
+    reflection += o.reflection;
+    refraction += o.refraction;
+    return *this;
+  }
+};
+
+/// Linear float RGB, row 0 at the top. The AOVs are empty unless RenderSettings::aovs.
+struct Image {
+  int width = 0, height = 0;
+  std::vector<glm::vec3> rgb;
+  std::vector<float> depth;         ///< camera-ray t of the first hit (+inf on a miss), pixel centre
+  std::vector<glm::vec3> normal;    ///< shading normal of the first hit (0 on a miss)
+  std::vector<std::uint32_t> primId;  ///< global triangle id of the first hit (kdt::kNoHit on a miss)
+
+  glm::vec3& at(int x, int y) { return rgb[std::size_t(y) * width + x]; }
+  const glm::vec3& at(int x, int y) const { return rgb[std::size_t(y) * width + x]; }
+};
+
+struct TileRect {
+  int x0, y0, x1, y1;  ///< half-open pixel rectangle
+};
+
+/// Optional hooks; the callbacks run on worker threads and must be thread-safe.
+struct RenderControl {
+  const std::atomic<bool>* cancel = nullptr;  ///< polled between tiles (and rows)
+  std::function<void(const TileRect&)> tileDone;
+  std::function<void(int tilesDone, int tilesTotal, std::uint64_t raysSoFar)> progress;
+};
+
+struct RenderResult {
+  Image image;
+  RayCounts rays;
+  double seconds = 0.0;
+  bool cancelled = false;
+};
+
+/// Throws InputError for absurd settings (0×0 image, spp < 1, negative depth, ...).
+RenderResult render(const Scene& scene, const SceneGeometry& geometry,
+                    const RenderSettings& settings, const RenderControl& control = {});
+
+}  // namespace kdtrace

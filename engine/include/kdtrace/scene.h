@@ -1,0 +1,88 @@
+// The scene: one source of truth for the tracer and the viewer. Meshes are stored in world space
+// (object transforms are applied at load), so both renderers read the same triangles.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+namespace kdtrace {
+
+/// Whitted/Phong material; every colour term is per RGB channel.
+struct Material {
+  std::string name = "default";
+  glm::vec3 ka{1.0f};   ///< ambient reflectance (multiplies Scene::ambient)
+  glm::vec3 kd{0.7f};   ///< diffuse reflectance
+  glm::vec3 ks{0.2f};   ///< specular reflectance
+  float shininess = 32.0f;
+  glm::vec3 kr{0.0f};   ///< mirror reflection weight
+  glm::vec3 kt{0.0f};   ///< transmission weight
+  float ior = 1.5f;     ///< index of refraction of the inside (outside is 1)
+  int diffuseTexture = -1;  ///< index into Scene::textures, or -1; multiplies kd (and ka)
+};
+
+struct Light {
+  enum class Type { Point, Directional };
+  Type type = Type::Point;
+  glm::vec3 position{0.0f};            ///< point lights
+  glm::vec3 direction{0.0f, -1.0f, 0.0f};  ///< directional lights: the direction light travels
+  glm::vec3 intensity{1.0f};           ///< RGB
+  bool inverseSquare = false;          ///< point lights: divide by distance²
+};
+
+/// Pinhole camera. fovY is the full vertical field of view in degrees.
+struct Camera {
+  glm::vec3 position{0.0f, 0.0f, 5.0f};
+  glm::vec3 lookAt{0.0f};
+  glm::vec3 up{0.0f, 1.0f, 0.0f};
+  float fovY = 45.0f;
+  int width = 640;
+  int height = 480;
+};
+
+/// Linear-RGB texture, row 0 at the top of the image (v = 1 at row 0, as OpenGL/glTF flip it).
+struct Texture {
+  enum class Wrap { Repeat, ClampToEdge, MirroredRepeat };
+  std::string name;
+  int width = 0, height = 0;
+  std::vector<glm::vec3> texels;
+  Wrap wrapS = Wrap::Repeat, wrapT = Wrap::Repeat;
+};
+
+/// Indexed triangle mesh in world space. normals and uvs are empty or one per position.
+struct Mesh {
+  std::string name;
+  std::vector<glm::vec3> positions;
+  std::vector<glm::vec3> normals;
+  std::vector<glm::vec2> uvs;
+  std::vector<glm::uvec3> triangles;
+  int material = 0;  ///< index into Scene::materials
+};
+
+struct LoadStats {
+  std::size_t degenerateTrianglesDropped = 0;
+  std::size_t normalsComputed = 0;  ///< meshes whose smooth normals were computed at load
+};
+
+struct Scene {
+  std::filesystem::path source;  ///< the file the scene came from (empty when built in code)
+  Camera camera;
+  glm::vec3 ambient{0.1f};
+  glm::vec3 background{0.0f};  ///< colour of rays that leave the scene (until a sky box exists)
+  std::vector<Light> lights;
+  std::vector<Material> materials{Material{}};
+  std::vector<Texture> textures;
+  std::vector<Mesh> meshes;
+  LoadStats loadStats;
+
+  std::size_t triangleCount() const {
+    std::size_t n = 0;
+    for (const Mesh& m : meshes) n += m.triangles.size();
+    return n;
+  }
+};
+
+}  // namespace kdtrace

@@ -1,0 +1,43 @@
+// The scene's triangles flattened into one list for the accelerator, and the way back from a hit
+// (a global triangle id) to the mesh, its material and its interpolated attributes.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "kdtrace/accelerator.h"
+#include "kdtrace/scene.h"
+
+namespace kdtrace {
+
+/// What the shader needs to know about a hit.
+struct SurfaceHit {
+  glm::vec3 position;        ///< from the barycentrics, not org + t·dir (smaller error)
+  glm::vec3 geometricNormal;  ///< unit, from the triangle's winding (v1-v0)×(v2-v0)
+  glm::vec3 shadingNormal;    ///< unit, vertex normals interpolated with (u, v); geometric if none
+  glm::vec2 uv{0.0f};         ///< texture coordinates (0 when the mesh has none)
+  const Material* material = nullptr;
+  std::uint32_t mesh = 0;
+  std::uint32_t triangle = 0;  ///< index within the mesh
+};
+
+class SceneGeometry {
+ public:
+  /// Keeps a reference to `scene`, which must outlive this object and not change its meshes.
+  SceneGeometry(const Scene& scene, const AcceleratorOptions& options = {});
+
+  const Accelerator& accelerator() const { return *accelerator_; }
+  std::size_t triangleCount() const { return meshOfPrim_.size(); }
+  SurfaceHit surface(const kdt::Hit& hit) const;
+
+ private:
+  const Scene& scene_;
+  std::vector<std::uint32_t> meshOfPrim_;  ///< global triangle id -> mesh index
+  std::vector<std::uint32_t> firstPrim_;   ///< mesh index -> its first global triangle id
+  std::unique_ptr<Accelerator> accelerator_;
+};
+
+}  // namespace kdtrace

@@ -1,0 +1,84 @@
+#include "kdtrace/accelerator.h"
+
+#include <chrono>
+
+#include "kdtree/kdtree.h"
+
+namespace kdtrace {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+/// Tests every triangle: the reference the kd-tree is checked against.
+class BruteForce final : public Accelerator {
+ public:
+  BruteForce(std::vector<kdt::Triangle> triangles, kdt::TriangleTest test)
+      : triangles_(std::move(triangles)), test_(test) {}
+
+  kdt::Hit intersect(const kdt::Ray& ray, float tMin, float tMax) const override {
+    kdt::Hit hit;
+    const kdt::WatertightRay wr(ray);
+    for (std::uint32_t i = 0; i < triangles_.size(); ++i) {
+      float t, u, v;
+      if (test(ray, wr, triangles_[i], tMin, tMax, t, u, v)) {
+        tMax = t;
+        hit = {t, u, v, i};
+      }
+    }
+    return hit;
+  }
+
+  bool occluded(const kdt::Ray& ray, float tMin, float tMax) const override {
+    const kdt::WatertightRay wr(ray);
+    float t, u, v;
+    for (const kdt::Triangle& tri : triangles_)
+      if (test(ray, wr, tri, tMin, tMax, t, u, v)) return true;
+    return false;
+  }
+
+  std::string name() const override { return "brute-force"; }
+  double buildSeconds() const override { return 0.0; }
+
+ private:
+  bool test(const kdt::Ray& ray, const kdt::WatertightRay& wr, const kdt::Triangle& tri, float tMin,
+            float tMax, float& t, float& u, float& v) const {
+    return test_ == kdt::TriangleTest::Watertight
+               ? kdt::intersectWatertight(wr, tri, tMin, tMax, t, u, v)
+               : kdt::intersectMollerTrumbore(ray, tri, tMin, tMax, t, u, v);
+  }
+
+  std::vector<kdt::Triangle> triangles_;
+  kdt::TriangleTest test_;
+};
+
+class KdTreeAccelerator final : public Accelerator {
+ public:
+  KdTreeAccelerator(std::vector<kdt::Triangle> triangles, const kdt::Config& config)
+      : tree_(std::move(triangles), config) {}
+
+  kdt::Hit intersect(const kdt::Ray& ray, float tMin, float tMax) const override {
+    return tree_.intersect(ray, tMin, tMax);
+  }
+  bool occluded(const kdt::Ray& ray, float tMin, float tMax) const override {
+    return tree_.occluded(ray, tMin, tMax);
+  }
+  std::string name() const override { return "kd-tree"; }
+  double buildSeconds() const override { return tree_.stats().buildSeconds; }
+
+ private:
+  kdt::KdTree tree_;
+};
+
+}  // namespace
+
+std::unique_ptr<Accelerator> makeAccelerator(std::vector<kdt::Triangle> triangles,
+                                             const AcceleratorOptions& options) {
+  if (options.kind == AcceleratorKind::BruteForce)
+    return std::make_unique<BruteForce>(std::move(triangles), options.triangleTest);
+  kdt::Config config;
+  config.triangleTest = options.triangleTest;
+  config.threads = options.threads;
+  return std::make_unique<KdTreeAccelerator>(std::move(triangles), config);
+}
+
+}  // namespace kdtrace

@@ -1,0 +1,107 @@
+// Ray/triangle intersection. The default is the watertight test of Woop, Benthin & Wald,
+// "Watertight Ray/Triangle Intersection", JCGT 2(1), 2013: the ray is sheared so that it runs along
+// +z, and the three 2D edge functions are evaluated identically for both triangles that share an
+// edge, so a ray through that edge hits at least one of them. Where an edge function is exactly
+// zero it is recomputed in double precision, in which the products of floats are exact (the
+// paper's fallback). Möller & Trumbore (1997) is kept for comparison.
+#pragma once
+
+#include <cmath>
+#include <cstring>
+#include <utility>
+
+#include "kdtree/geometry.h"
+
+namespace kdt {
+
+enum class TriangleTest { Watertight, MollerTrumbore };
+
+/// Per-ray constants of the watertight test: the axis permutation and the shear.
+struct WatertightRay {
+  Vec3 org;
+  int kx = 0, ky = 1, kz = 2;
+  float sx = 0, sy = 0, sz = 0;
+
+  explicit WatertightRay(const Ray& ray) : org(ray.org) {
+    const float ax = std::fabs(ray.dir.x), ay = std::fabs(ray.dir.y), az = std::fabs(ray.dir.z);
+    kz = (ax > ay) ? (ax > az ? 0 : 2) : (ay > az ? 1 : 2);
+    kx = kz == 2 ? 0 : kz + 1;
+    ky = kx == 2 ? 0 : kx + 1;
+    // Keep the winding: a negative z direction flips the sheared frame.
+    if (ray.dir[kz] < 0.0f) std::swap(kx, ky);
+    sx = ray.dir[kx] / ray.dir[kz];
+    sy = ray.dir[ky] / ray.dir[kz];
+    sz = 1.0f / ray.dir[kz];
+  }
+};
+
+namespace detail {
+inline float xorSign(float value, float signSource) {
+  std::uint32_t a, b;
+  std::memcpy(&a, &value, 4);
+  std::memcpy(&b, &signSource, 4);
+  a ^= (b & 0x80000000u);
+  std::memcpy(&value, &a, 4);
+  return value;
+}
+}  // namespace detail
+
+/// Watertight test. On a hit within [tMin, tMax] writes t and the barycentrics (u, v) of v1 and v2
+/// and returns true. NaN anywhere makes it a miss. Degenerate triangles are never hit.
+inline bool intersectWatertight(const WatertightRay& r, const Triangle& tri, float tMin, float tMax,
+                                float& tOut, float& uOut, float& vOut) {
+  const Vec3 a = tri.v0 - r.org, b = tri.v1 - r.org, c = tri.v2 - r.org;
+  const float ax = a[r.kx] - r.sx * a[r.kz], ay = a[r.ky] - r.sy * a[r.kz];
+  const float bx = b[r.kx] - r.sx * b[r.kz], by = b[r.ky] - r.sy * b[r.kz];
+  const float cx = c[r.kx] - r.sx * c[r.kz], cy = c[r.ky] - r.sy * c[r.kz];
+
+  float u = cx * by - cy * bx;
+  float v = ax * cy - ay * cx;
+  float w = bx * ay - by * ax;
+  if (u == 0.0f || v == 0.0f || w == 0.0f) {
+    u = static_cast<float>(double(cx) * double(by) - double(cy) * double(bx));
+    v = static_cast<float>(double(ax) * double(cy) - double(ay) * double(cx));
+    w = static_cast<float>(double(bx) * double(ay) - double(by) * double(ax));
+  }
+  if ((u < 0.0f || v < 0.0f || w < 0.0f) && (u > 0.0f || v > 0.0f || w > 0.0f)) return false;
+
+  const float det = u + v + w;
+  if (!(det != 0.0f)) return false;  // degenerate, edge-on, or NaN
+
+  const float az = r.sz * a[r.kz], bz = r.sz * b[r.kz], cz = r.sz * c[r.kz];
+  const float t = u * az + v * bz + w * cz;
+  const float tScaled = detail::xorSign(t, det);
+  const float absDet = std::fabs(det);
+  if (!(tScaled >= tMin * absDet && tScaled <= tMax * absDet)) return false;
+
+  const float rcpDet = 1.0f / det;
+  tOut = t * rcpDet;
+  uOut = v * rcpDet;
+  vOut = w * rcpDet;
+  return true;
+}
+
+/// Möller–Trumbore, "Fast, Minimum Storage Ray/Triangle Intersection", JGT 2(1), 1997. Not
+/// watertight: a ray through a shared edge can slip between the two triangles.
+inline bool intersectMollerTrumbore(const Ray& ray, const Triangle& tri, float tMin, float tMax,
+                                    float& tOut, float& uOut, float& vOut) {
+  const Vec3 e1 = tri.v1 - tri.v0, e2 = tri.v2 - tri.v0;
+  const Vec3 p = cross(ray.dir, e2);
+  const float det = dot(e1, p);
+  if (!(det != 0.0f)) return false;
+  const float inv = 1.0f / det;
+  const Vec3 s = ray.org - tri.v0;
+  const float u = dot(s, p) * inv;
+  if (!(u >= 0.0f && u <= 1.0f)) return false;
+  const Vec3 q = cross(s, e1);
+  const float v = dot(ray.dir, q) * inv;
+  if (!(v >= 0.0f && u + v <= 1.0f)) return false;
+  const float t = dot(e2, q) * inv;
+  if (!(t >= tMin && t <= tMax)) return false;
+  tOut = t;
+  uOut = u;
+  vOut = v;
+  return true;
+}
+
+}  // namespace kdt

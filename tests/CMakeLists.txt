@@ -1,0 +1,28 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# Tests find the team's assets beside the project root and skip cleanly when they are absent.
+set(KDTRACE_ASSETS_DIR "${PROJECT_SOURCE_DIR}/../shared/assets")
+set(KDTRACE_TEST_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/data")
+
+function(kdtrace_test_binary name dir)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.cpp)
+  if(NOT sources)
+    return()
+  endif()
+  add_executable(${name} ${sources})
+  target_link_libraries(${name} PRIVATE ${ARGN} GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE KDTRACE_ASSETS_DIR="${KDTRACE_ASSETS_DIR}"
+                                             KDTRACE_TEST_DATA_DIR="${KDTRACE_TEST_DATA_DIR}"
+                                             KDTRACE_CLI="$<TARGET_FILE:kdtrace>")
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  kdtrace_warnings(${name})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+endfunction()
+
+kdtrace_test_binary(kdtree_tests kdtree kdtree)
+kdtrace_test_binary(engine_tests engine kdtrace_engine)
+kdtrace_test_binary(cli_tests cli kdtrace_engine)
+if(TARGET cli_tests)
+  add_dependencies(cli_tests kdtrace)
+endif()
