@@ -1,13 +1,10 @@
 #include "kdtrace/accelerator.h"
 
-#include <chrono>
 
 #include "kdtree/kdtree.h"
 
 namespace kdtrace {
 namespace {
-
-using Clock = std::chrono::steady_clock;
 
 /// Tests every triangle: the reference the kd-tree is checked against.
 class BruteForce final : public Accelerator {
