@@ -1,6 +1,5 @@
 #include "kdtrace/accelerator.h"
 
-
 #include "kdtree/kdtree.h"
 
 namespace kdtrace {

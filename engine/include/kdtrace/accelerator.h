@@ -14,7 +14,8 @@ namespace kdtrace {
 class Accelerator {
  public:
   virtual ~Accelerator() = default;
-  /// Closest hit with t in [tMin, tMax]; Hit::prim is the index into the triangle list it was built on.
+  /// Closest hit with t in [tMin, tMax]; Hit::prim is the index into the triangle list it was built
+  /// on.
   virtual kdt::Hit intersect(const kdt::Ray& ray, float tMin, float tMax) const = 0;
   /// Any hit with t in [tMin, tMax] (shadow rays stop at the first blocker).
   virtual bool occluded(const kdt::Ray& ray, float tMin, float tMax) const = 0;

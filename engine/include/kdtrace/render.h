@@ -45,9 +45,10 @@ struct RayCounts {
 struct Image {
   int width = 0, height = 0;
   std::vector<glm::vec3> rgb;
-  std::vector<float> depth;         ///< camera-ray t of the first hit (+inf on a miss), pixel centre
-  std::vector<glm::vec3> normal;    ///< shading normal of the first hit (0 on a miss)
-  std::vector<std::uint32_t> primId;  ///< global triangle id of the first hit (kdt::kNoHit on a miss)
+  std::vector<float> depth;       ///< camera-ray t of the first hit (+inf on a miss), pixel centre
+  std::vector<glm::vec3> normal;  ///< shading normal of the first hit (0 on a miss)
+  std::vector<std::uint32_t>
+      primId;  ///< global triangle id of the first hit (kdt::kNoHit on a miss)
 
   glm::vec3& at(int x, int y) { return rgb[std::size_t(y) * width + x]; }
   const glm::vec3& at(int x, int y) const { return rgb[std::size_t(y) * width + x]; }

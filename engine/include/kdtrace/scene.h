@@ -14,23 +14,23 @@ namespace kdtrace {
 /// Whitted/Phong material; every colour term is per RGB channel.
 struct Material {
   std::string name = "default";
-  glm::vec3 ka{1.0f};   ///< ambient reflectance (multiplies Scene::ambient)
-  glm::vec3 kd{0.7f};   ///< diffuse reflectance
-  glm::vec3 ks{0.2f};   ///< specular reflectance
+  glm::vec3 ka{1.0f};  ///< ambient reflectance (multiplies Scene::ambient)
+  glm::vec3 kd{0.7f};  ///< diffuse reflectance
+  glm::vec3 ks{0.2f};  ///< specular reflectance
   float shininess = 32.0f;
-  glm::vec3 kr{0.0f};   ///< mirror reflection weight
-  glm::vec3 kt{0.0f};   ///< transmission weight
-  float ior = 1.5f;     ///< index of refraction of the inside (outside is 1)
+  glm::vec3 kr{0.0f};       ///< mirror reflection weight
+  glm::vec3 kt{0.0f};       ///< transmission weight
+  float ior = 1.5f;         ///< index of refraction of the inside (outside is 1)
   int diffuseTexture = -1;  ///< index into Scene::textures, or -1; multiplies kd (and ka)
 };
 
 struct Light {
   enum class Type { Point, Directional };
   Type type = Type::Point;
-  glm::vec3 position{0.0f};            ///< point lights
+  glm::vec3 position{0.0f};                ///< point lights
   glm::vec3 direction{0.0f, -1.0f, 0.0f};  ///< directional lights: the direction light travels
-  glm::vec3 intensity{1.0f};           ///< RGB
-  bool inverseSquare = false;          ///< point lights: divide by distance²
+  glm::vec3 intensity{1.0f};               ///< RGB
+  bool inverseSquare = false;              ///< point lights: divide by distance²
 };
 
 /// Pinhole camera. fovY is the full vertical field of view in degrees.

@@ -15,7 +15,7 @@ namespace kdtrace {
 
 /// What the shader needs to know about a hit.
 struct SurfaceHit {
-  glm::vec3 position;        ///< from the barycentrics, not org + t·dir (smaller error)
+  glm::vec3 position;         ///< from the barycentrics, not org + t·dir (smaller error)
   glm::vec3 geometricNormal;  ///< unit, from the triangle's winding (v1-v0)×(v2-v0)
   glm::vec3 shadingNormal;    ///< unit, vertex normals interpolated with (u, v); geometric if none
   glm::vec2 uv{0.0f};         ///< texture coordinates (0 when the mesh has none)

@@ -23,7 +23,8 @@ struct Config {
   float emptyBonus = 0.2f;
   /// Maximum depth; a negative value means 8 + 1.3·log2(N), the rule of pbrt-v3.
   int maxDepth = -1;
-  /// Worker threads for the build; 0 means all hardware threads. The tree is identical for any count.
+  /// Worker threads for the build; 0 means all hardware threads. The tree is identical for any
+  /// count.
   int threads = 0;
   /// Which ray/triangle test the queries use.
   TriangleTest triangleTest = TriangleTest::Watertight;
