@@ -10,6 +10,7 @@ packages=(
   libgtest-dev libbenchmark-dev libcgal-dev
   libglfw3-dev libimgui-dev libepoxy-dev
   libembree-dev
+  xvfb xauth xdotool imagemagick libgl1-mesa-dri mesa-utils
 )
 
 missing=()
