@@ -1,5 +1,7 @@
 #include "kdtrace/accelerator.h"
 
+#include <cstdio>
+
 #include "kdtree/kdtree.h"
 
 namespace kdtrace {
@@ -34,6 +36,9 @@ class BruteForce final : public Accelerator {
 
   std::string name() const override { return "brute-force"; }
   double buildSeconds() const override { return 0.0; }
+  std::vector<std::pair<std::string, std::string>> statistics() const override {
+    return {{"triangles", std::to_string(triangles_.size())}};
+  }
 
  private:
   bool test(const kdt::Ray& ray, const kdt::WatertightRay& wr, const kdt::Triangle& tri, float tMin,
@@ -60,10 +65,33 @@ class KdTreeAccelerator final : public Accelerator {
   }
   std::string name() const override { return "kd-tree"; }
   double buildSeconds() const override { return tree_.stats().buildSeconds; }
+  std::vector<std::pair<std::string, std::string>> statistics() const override;
 
  private:
   kdt::KdTree tree_;
 };
+
+std::string fixed(double value, int digits) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*f", digits, value);
+  return buf;
+}
+
+std::vector<std::pair<std::string, std::string>> KdTreeAccelerator::statistics() const {
+  const kdt::Stats& s = tree_.stats();
+  return {{"triangles", std::to_string(s.triangles)},
+          {"nodes", std::to_string(s.nodes)},
+          {"leaves", std::to_string(s.leaves)},
+          {"empty leaves", std::to_string(s.emptyLeaves)},
+          {"max leaf depth", std::to_string(s.maxDepth)},
+          {"mean leaf depth", fixed(s.meanLeafDepth, 2)},
+          {"triangles per leaf", fixed(s.meanTrianglesPerLeaf, 2)},
+          {"index entries", std::to_string(s.indices)},
+          {"SAH cost", fixed(s.sahCost, 2)},
+          {"memory (MiB)", fixed(double(s.bytes) / (1 << 20), 2)},
+          {"peak build memory (MiB)", fixed(double(s.peakBuildBytes) / (1 << 20), 2)},
+          {"build time (s)", fixed(s.buildSeconds, 3)}};
+}
 
 }  // namespace
 

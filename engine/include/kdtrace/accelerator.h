@@ -4,6 +4,7 @@
 
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "kdtree/geometry.h"
@@ -21,6 +22,8 @@ class Accelerator {
   virtual bool occluded(const kdt::Ray& ray, float tMin, float tMax) const = 0;
   virtual std::string name() const = 0;
   virtual double buildSeconds() const = 0;
+  /// Named figures of the built structure, for `kdtrace info` and the viewer's panel.
+  virtual std::vector<std::pair<std::string, std::string>> statistics() const = 0;
 };
 
 enum class AcceleratorKind { BruteForce, KdTree };

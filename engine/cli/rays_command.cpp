@@ -1,0 +1,136 @@
+// `kdtrace rays`: traces a binary ray file against a mesh, for comparisons with other tracers.
+#include <atomic>
+#include <bit>
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "commands.h"
+#include "kdtrace/error.h"
+#include "kdtrace/scene_geometry.h"
+#include "kdtrace/scene_loader.h"
+#include "scene_options.h"
+
+namespace kdtrace::cli {
+namespace {
+
+static_assert(std::endian::native == std::endian::little, "ray files are little-endian");
+
+struct RayRecord {
+  float ox, oy, oz, dx, dy, dz, tMin, tMax;
+};
+struct HitRecord {
+  float t, u, v;
+  std::uint32_t id;
+};
+static_assert(sizeof(RayRecord) == 32 && sizeof(HitRecord) == 16);
+
+struct RaysArgs {
+  std::string mesh, in, out;
+  bool occluded = false;
+  int threads = 0;
+  AcceleratorChoice accel;
+};
+
+std::vector<RayRecord> readRays(const std::string& path) {
+  std::ifstream f(path, std::ios::binary | std::ios::ate);
+  if (!f) throw InputError(path, "cannot open ray file");
+  const std::streamoff size = f.tellg();
+  if (size % std::streamoff(sizeof(RayRecord)) != 0)
+    throw InputError(path, "size " + std::to_string(size) +
+                               " is not a multiple of 32 bytes (8 float32 per ray)");
+  std::vector<RayRecord> rays(static_cast<std::size_t>(size) / sizeof(RayRecord));
+  f.seekg(0);
+  if (!f.read(reinterpret_cast<char*>(rays.data()), size)) throw InputError(path, "read failed");
+  return rays;
+}
+
+void writeAtomically(const std::string& path, const void* data, std::size_t bytes) {
+  const std::string tmp = path + ".tmp";
+  {
+    std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
+    if (!f || !f.write(static_cast<const char*>(data), std::streamsize(bytes)) || !f.flush()) {
+      std::remove(tmp.c_str());
+      throw InputError(path, "cannot write output");
+    }
+  }
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
+    std::remove(tmp.c_str());
+    throw InputError(path, "cannot rename the temporary output into place");
+  }
+}
+
+/// Runs body(i) for i in [0, n) on `threads` threads, in chunks taken from a shared counter.
+template <typename Body>
+void parallelFor(std::size_t n, int threads, Body body) {
+  constexpr std::size_t kChunk = 4096;
+  std::atomic<std::size_t> next{0};
+  auto worker = [&] {
+    for (std::size_t begin; (begin = next.fetch_add(kChunk)) < n;)
+      for (std::size_t i = begin; i < std::min(n, begin + kChunk); ++i) body(i);
+  };
+  std::vector<std::thread> pool;
+  for (int t = 1; t < threads; ++t) pool.emplace_back(worker);
+  worker();
+  for (std::thread& t : pool) t.join();
+}
+
+int runRays(const RaysArgs& args) {
+  const int threads =
+      args.threads > 0 ? args.threads : static_cast<int>(std::thread::hardware_concurrency());
+  const std::vector<RayRecord> rays = readRays(args.in);
+  LoadOptions load;
+  load.keepDegenerate = true;  // ids must be the file's triangle order
+  const Scene scene = loadScene(args.mesh, load);
+  const SceneGeometry geometry(scene, args.accel.options(threads));
+  const Accelerator& accel = geometry.accelerator();
+
+  std::vector<HitRecord> hits(args.occluded ? 0 : rays.size());
+  std::vector<std::uint8_t> blocked(args.occluded ? rays.size() : 0);
+  const auto start = std::chrono::steady_clock::now();
+  parallelFor(rays.size(), threads, [&](std::size_t i) {
+    const RayRecord& r = rays[i];
+    const kdt::Ray ray{{r.ox, r.oy, r.oz}, {r.dx, r.dy, r.dz}};
+    if (args.occluded) {
+      blocked[i] = accel.occluded(ray, r.tMin, r.tMax) ? 1 : 0;
+    } else {
+      const kdt::Hit h = accel.intersect(ray, r.tMin, r.tMax);
+      hits[i] = {h.t, h.u, h.v, h.prim};
+    }
+  });
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+
+  if (args.occluded)
+    writeAtomically(args.out, blocked.data(), blocked.size());
+  else
+    writeAtomically(args.out, hits.data(), hits.size() * sizeof(HitRecord));
+  std::printf("triangles: %zu\nbuild: %.3f s\nrays: %zu on %d threads in %.3f s\n%.2f Mrays/s\n",
+              geometry.triangleCount(), accel.buildSeconds(), rays.size(), threads, seconds,
+              seconds > 0 ? double(rays.size()) / seconds * 1e-6 : 0.0);
+  return 0;
+}
+
+}  // namespace
+
+void addRaysCommand(CLI::App& app) {
+  auto args = std::make_shared<RaysArgs>();
+  CLI::App* cmd = app.add_subcommand(
+      "rays", "Trace a binary ray file (8 float32 per ray: org, dir, tmin, tmax) against a mesh");
+  cmd->add_option("mesh", args->mesh, "Mesh or scene file")->required();
+  cmd->add_option("--in", args->in, "Input ray file")->required();
+  cmd->add_option("--out", args->out,
+                  "Output: per ray float32 t, u, v and uint32 triangle id (miss: t = inf, id = "
+                  "0xFFFFFFFF); with --occluded one byte 0/1 per ray")
+      ->required();
+  cmd->add_flag("--occluded", args->occluded, "Any-hit queries instead of closest hits");
+  cmd->add_option("--threads", args->threads, "Threads (0: all cores)")->capture_default_str();
+  addAcceleratorOptions(*cmd, args->accel);
+  cmd->callback([args] { runRays(*args); });
+}
+
+}  // namespace kdtrace::cli

@@ -1,0 +1,36 @@
+#include "scene_options.h"
+
+#include <map>
+#include <string>
+
+namespace kdtrace::cli {
+
+void addRenderSettingsOptions(CLI::App& cmd, RenderSettings& s) {
+  const std::map<std::string, AaPattern> patterns{
+      {"grid", AaPattern::Grid}, {"jitter", AaPattern::Jitter}, {"random", AaPattern::Random}};
+  cmd.add_option("--spp", s.spp, "Primary samples per pixel")->capture_default_str();
+  cmd.add_option("--aa", s.aa, "Anti-aliasing pattern: grid, jitter or random")
+      ->transform(CLI::CheckedTransformer(patterns, CLI::ignore_case))
+      ->default_str("jitter");
+  cmd.add_option("--depth", s.maxDepth, "Maximum reflection/refraction depth")
+      ->capture_default_str();
+  cmd.add_option("--threads", s.threads, "Worker threads (0: all cores)")->capture_default_str();
+  cmd.add_option("--width", s.width, "Image width (default: the scene camera's)");
+  cmd.add_option("--height", s.height, "Image height (default: the scene camera's)");
+  cmd.add_option("--seed", s.seed, "Seed of the per-pixel sample sequences")->capture_default_str();
+}
+
+void addAcceleratorOptions(CLI::App& cmd, AcceleratorChoice& c) {
+  const std::map<std::string, AcceleratorKind> kinds{{"kdtree", AcceleratorKind::KdTree},
+                                                     {"brute", AcceleratorKind::BruteForce}};
+  const std::map<std::string, kdt::TriangleTest> tests{
+      {"watertight", kdt::TriangleTest::Watertight}, {"moller", kdt::TriangleTest::MollerTrumbore}};
+  cmd.add_option("--accel", c.kind, "Accelerator: kdtree or brute")
+      ->transform(CLI::CheckedTransformer(kinds, CLI::ignore_case))
+      ->default_str("kdtree");
+  cmd.add_option("--triangle-test", c.test, "Ray/triangle test: watertight or moller")
+      ->transform(CLI::CheckedTransformer(tests, CLI::ignore_case))
+      ->default_str("watertight");
+}
+
+}  // namespace kdtrace::cli

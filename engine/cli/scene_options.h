@@ -1,0 +1,23 @@
+// Command-line options shared by the subcommands that trace rays.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+#include "kdtrace/accelerator.h"
+#include "kdtrace/render.h"
+
+namespace kdtrace::cli {
+
+struct AcceleratorChoice {
+  AcceleratorKind kind = AcceleratorKind::KdTree;
+  kdt::TriangleTest test = kdt::TriangleTest::Watertight;
+
+  AcceleratorOptions options(int threads) const { return {kind, test, threads}; }
+};
+
+/// --spp, --aa, --depth, --threads, --width, --height, --seed.
+void addRenderSettingsOptions(CLI::App& cmd, RenderSettings& settings);
+/// --accel, --triangle-test.
+void addAcceleratorOptions(CLI::App& cmd, AcceleratorChoice& choice);
+
+}  // namespace kdtrace::cli
