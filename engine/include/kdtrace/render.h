@@ -63,6 +63,11 @@ struct RenderControl {
   const std::atomic<bool>* cancel = nullptr;  ///< polled between tiles (and rows)
   std::function<void(const TileRect&)> tileDone;
   std::function<void(int tilesDone, int tilesTotal, std::uint64_t raysSoFar)> progress;
+  /// Optional: render() sizes *target (width, height, rgb) before the first tile and writes every
+  /// pixel there as it finishes, so that tileDone may read a finished tile while the others are
+  /// still running (the viewer shows tiles as they complete). RenderResult::image holds the same
+  /// pixels at the end.
+  Image* target = nullptr;
 };
 
 struct RenderResult {
