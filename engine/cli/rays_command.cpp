@@ -128,7 +128,9 @@ void addRaysCommand(CLI::App& app) {
                   "0xFFFFFFFF); with --occluded one byte 0/1 per ray")
       ->required();
   cmd->add_flag("--occluded", args->occluded, "Any-hit queries instead of closest hits");
-  cmd->add_option("--threads", args->threads, "Threads (0: all cores)")->capture_default_str();
+  cmd->add_option("--threads", args->threads, "Threads (0: all cores)")
+      ->check(CLI::Range(0, kMaxThreads))
+      ->capture_default_str();
   addAcceleratorOptions(*cmd, args->accel);
   cmd->callback([args] { runRays(*args); });
 }

@@ -14,7 +14,9 @@ void addRenderSettingsOptions(CLI::App& cmd, RenderSettings& s) {
       ->default_str("jitter");
   cmd.add_option("--depth", s.maxDepth, "Maximum reflection/refraction depth")
       ->capture_default_str();
-  cmd.add_option("--threads", s.threads, "Worker threads (0: all cores)")->capture_default_str();
+  cmd.add_option("--threads", s.threads, "Worker threads (0: all cores)")
+      ->check(CLI::Range(0, kMaxThreads))
+      ->capture_default_str();
   cmd.add_option("--width", s.width, "Image width (default: the scene camera's)");
   cmd.add_option("--height", s.height, "Image height (default: the scene camera's)");
   cmd.add_option("--seed", s.seed, "Seed of the per-pixel sample sequences")->capture_default_str();

@@ -8,6 +8,9 @@
 
 namespace kdtrace::cli {
 
+/// More threads than this is a typo, not a machine.
+inline constexpr int kMaxThreads = 4096;
+
 struct AcceleratorChoice {
   AcceleratorKind kind = AcceleratorKind::KdTree;
   kdt::TriangleTest test = kdt::TriangleTest::Watertight;

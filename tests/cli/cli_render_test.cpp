@@ -1,0 +1,123 @@
+// The CLI renders, reports and traces ray files as documented.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "cli/cli_runner.h"
+
+namespace kdtrace::testing {
+namespace {
+
+TEST(CliRender, DefaultSceneRendersWithoutArguments) {
+  TempDir dir("default");
+  const auto out = dir.path() / "default.png";
+  const CliResult r = runCli("render --width 64 --height 48 -o " + out.string());
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  EXPECT_TRUE(std::filesystem::exists(out));
+  EXPECT_GT(std::filesystem::file_size(out), 100u);
+  EXPECT_EQ(dir.fileCount(), 1u) << "temporary files left behind";
+  EXPECT_NE(r.output.find("triangles"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("Mrays/s"), std::string::npos) << r.output;
+}
+
+TEST(CliRender, ExrWithAovsIsWritten) {
+  TempDir dir("exr");
+  const auto out = dir.path() / "default.exr";
+  const CliResult r = runCli("render --width 32 --height 24 --aovs -o " + out.string());
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  EXPECT_TRUE(std::filesystem::exists(out));
+}
+
+TEST(CliInfo, ReportsTriangleCountAndTreeStatistics) {
+  TempDir dir("info");
+  const auto mesh = dir.write("two.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nf 1 2 3\nf 2 4 3\n");
+  const CliResult r = runCli("info " + mesh.string());
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  EXPECT_NE(r.output.find("triangles:  2"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("SAH cost"), std::string::npos) << r.output;
+}
+
+struct RayRecord {
+  float ox, oy, oz, dx, dy, dz, tMin, tMax;
+};
+struct HitRecord {
+  float t, u, v;
+  std::uint32_t id;
+};
+
+template <typename T>
+std::vector<T> readRecords(const std::filesystem::path& path) {
+  std::ifstream f(path, std::ios::binary);
+  std::vector<char> bytes((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+  std::vector<T> records(bytes.size() / sizeof(T));
+  std::memcpy(records.data(), bytes.data(), records.size() * sizeof(T));
+  return records;
+}
+
+// Three unit triangles side by side at z = 0, one a degenerate sliver that must keep its id.
+constexpr const char* kStripObj =
+    "v 0 0 0\nv 1 0 0\nv 0 1 0\n"
+    "v 2 0 0\nv 3 0 0\nv 2 1 0\n"
+    "v 5 0 0\nv 5 0 0\nv 5 1 0\n"
+    "v 10 0 0\nv 11 0 0\nv 10 1 0\n"
+    "f 1 2 3\nf 4 5 6\nf 7 8 9\nf 10 11 12\n";
+
+TEST(CliRays, HitIdsFollowTheFileOrder) {
+  TempDir dir("rays");
+  const auto mesh = dir.write("strip.obj", kStripObj);
+  const std::vector<RayRecord> rays = {
+      {0.25f, 0.25f, 1, 0, 0, -1, 0, INFINITY},   // triangle 0
+      {2.25f, 0.25f, 1, 0, 0, -1, 0, INFINITY},   // triangle 1
+      {10.25f, 0.25f, 1, 0, 0, -1, 0, INFINITY},  // triangle 3 (2 is degenerate)
+      {7.0f, 7.0f, 1, 0, 0, -1, 0, INFINITY},     // miss
+      {0.25f, 0.25f, 1, 0, 0, -1, 0, 0.5f},       // hit beyond tMax: miss
+  };
+  const auto in = dir.path() / "rays.bin";
+  std::ofstream(in, std::ios::binary)
+      .write(reinterpret_cast<const char*>(rays.data()), rays.size() * sizeof(RayRecord));
+  const auto out = dir.path() / "hits.bin";
+  const CliResult r = runCli("rays " + mesh.string() + " --in " + in.string() + " --out " +
+                             out.string() + " --threads 2");
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  EXPECT_NE(r.output.find("Mrays/s"), std::string::npos) << r.output;
+  const auto hits = readRecords<HitRecord>(out);
+  ASSERT_EQ(hits.size(), rays.size());
+  EXPECT_EQ(hits[0].id, 0u);
+  EXPECT_EQ(hits[1].id, 1u);
+  EXPECT_EQ(hits[2].id, 3u);
+  EXPECT_FLOAT_EQ(hits[0].t, 1.0f);
+  EXPECT_FLOAT_EQ(hits[0].u, 0.25f);
+  EXPECT_FLOAT_EQ(hits[0].v, 0.25f);
+  for (int i : {3, 4}) {
+    EXPECT_EQ(hits[i].id, 0xFFFFFFFFu) << "ray " << i;
+    EXPECT_TRUE(std::isinf(hits[i].t)) << "ray " << i;
+  }
+
+  const auto occ = dir.path() / "occ.bin";
+  const CliResult o = runCli("rays " + mesh.string() + " --in " + in.string() + " --out " +
+                             occ.string() + " --occluded");
+  ASSERT_EQ(o.exitCode, 0) << o.output;
+  const auto bytes = readRecords<std::uint8_t>(occ);
+  EXPECT_EQ(bytes, (std::vector<std::uint8_t>{1, 1, 1, 0, 0}));
+}
+
+TEST(CliRays, TruncatedRayFileIsRefused) {
+  TempDir dir("rays-bad");
+  const auto mesh = dir.write("strip.obj", kStripObj);
+  const auto in = dir.write("rays.bin", "0123456789");
+  const auto out = dir.path() / "hits.bin";
+  const CliResult r =
+      runCli("rays " + mesh.string() + " --in " + in.string() + " --out " + out.string());
+  EXPECT_EQ(r.exitCode, 2) << r.output;
+  EXPECT_NE(r.output.find("rays.bin"), std::string::npos) << r.output;
+  EXPECT_FALSE(std::filesystem::exists(out));
+}
+
+}  // namespace
+}  // namespace kdtrace::testing
