@@ -46,6 +46,11 @@ struct Stats {
   double buildSeconds = 0.0;
 };
 
+/// Whether a triangle can never be hit: a non-finite coordinate or zero area (its edge vectors'
+/// cross product vanishes, evaluated in double so that thin slivers do not underflow). The tree
+/// keeps such triangles in triangles() but in no leaf.
+bool isDegenerate(const Triangle& triangle);
+
 class KdTree {
  public:
   KdTree() = default;

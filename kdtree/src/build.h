@@ -1,0 +1,25 @@
+// The SAH build (Wald & Havran 2006) behind KdTree's constructor.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "kdtree/kdtree.h"
+
+namespace kdt::detail {
+
+struct BuildOutput {
+  std::vector<std::uint64_t> nodes;
+  std::vector<std::uint32_t> indices;
+  std::size_t peakBytes = 0;  ///< largest total of the build's tracked working memory
+};
+
+/// Builds over the triangles for which `usable` is true (the others are left out of every leaf).
+BuildOutput buildSah(const std::vector<Triangle>& triangles, const std::vector<bool>& usable,
+                     const Aabb& bounds, const Config& config);
+
+/// The depth limit for n triangles: config.maxDepth, or 8 + 1.3·log2(n) as in pbrt-v3.
+int depthLimit(const Config& config, std::size_t n);
+
+}  // namespace kdt::detail

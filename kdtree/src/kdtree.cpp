@@ -1,0 +1,87 @@
+// KdTree's constructor: screens out degenerate triangles, builds, and measures the tree.
+#include "kdtree/kdtree.h"
+
+#include <chrono>
+#include <cmath>
+
+#include "build.h"
+#include "node.h"
+
+namespace kdt {
+namespace {
+
+bool finite(Vec3 v) {
+  return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
+}
+
+/// The figures of Stats that come from walking the finished tree. The SAH cost is the expected
+/// cost of a ray through the root box (Wald & Havran eq. 2): every node weighted by the ratio of
+/// its surface area to the root's.
+struct TreeWalk {
+  const std::vector<std::uint64_t>& nodes;
+  const Config& config;
+  double rootArea;
+  Stats& stats;
+  double depthSum = 0.0;
+
+  void visit(std::uint32_t index, const Aabb& box, int depth) {
+    const detail::NodeView node{nodes[index]};
+    const double weight = rootArea > 0.0 ? box.surfaceArea() / rootArea : 1.0;
+    if (node.isLeaf()) {
+      ++stats.leaves;
+      if (node.triangleCount() == 0) ++stats.emptyLeaves;
+      stats.maxDepth = std::max(stats.maxDepth, depth);
+      depthSum += depth;
+      stats.sahCost += weight * config.intersectionCost * node.triangleCount();
+      return;
+    }
+    stats.sahCost += weight * config.traversalCost;
+    Aabb below = box, above = box;
+    below.hi[node.axis()] = node.split();
+    above.lo[node.axis()] = node.split();
+    visit(index + 1, below, depth + 1);
+    visit(node.aboveChild(), above, depth + 1);
+  }
+};
+
+}  // namespace
+
+bool isDegenerate(const Triangle& t) {
+  if (!finite(t.v0) || !finite(t.v1) || !finite(t.v2)) return true;
+  const double e1x = double(t.v1.x) - t.v0.x, e1y = double(t.v1.y) - t.v0.y,
+               e1z = double(t.v1.z) - t.v0.z;
+  const double e2x = double(t.v2.x) - t.v0.x, e2y = double(t.v2.y) - t.v0.y,
+               e2z = double(t.v2.z) - t.v0.z;
+  const double nx = e1y * e2z - e1z * e2y, ny = e1z * e2x - e1x * e2z, nz = e1x * e2y - e1y * e2x;
+  return nx == 0.0 && ny == 0.0 && nz == 0.0;
+}
+
+KdTree::KdTree(std::vector<Triangle> triangles, const Config& config)
+    : triangles_(std::move(triangles)), config_(config) {
+  const auto start = std::chrono::steady_clock::now();
+  std::vector<bool> usable(triangles_.size());
+  for (std::size_t i = 0; i < triangles_.size(); ++i) {
+    usable[i] = !isDegenerate(triangles_[i]);
+    if (usable[i]) bounds_.extend(triangles_[i].bounds());
+  }
+  detail::BuildOutput built = detail::buildSah(triangles_, usable, bounds_, config_);
+  nodes_ = std::move(built.nodes);
+  indices_ = std::move(built.indices);
+  stats_.buildSeconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+
+  stats_.triangles = triangles_.size();
+  stats_.nodes = nodes_.size();
+  stats_.indices = indices_.size();
+  stats_.peakBuildBytes = built.peakBytes;
+  stats_.bytes = nodes_.size() * sizeof(std::uint64_t) + indices_.size() * sizeof(std::uint32_t) +
+                 triangles_.size() * sizeof(Triangle);
+  if (nodes_.empty()) return;
+  TreeWalk walk{nodes_, config_, bounds_.surfaceArea(), stats_};
+  walk.visit(0, bounds_, 0);
+  stats_.meanLeafDepth = walk.depthSum / double(stats_.leaves);
+  const std::size_t filled = stats_.leaves - stats_.emptyLeaves;
+  stats_.meanTrianglesPerLeaf = filled ? double(stats_.indices) / double(filled) : 0.0;
+}
+
+}  // namespace kdt

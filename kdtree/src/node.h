@@ -1,0 +1,46 @@
+// The 8-byte node of pbrt-v3's KdTreeAccel (Pharr, Jakob & Humphreys, "Physically Based Rendering",
+// 3rd ed., §4.4.1), packed into one std::uint64_t so that KdTree's node array is plain data.
+// Low 32 bits: 2 flag bits (0, 1, 2 = split axis, 3 = leaf) and 30 bits of payload (the index of
+// the child above the split for interior nodes, the triangle count for leaves). High 32 bits: the
+// split position (interior) or the offset of the leaf's first entry in the index array (leaf). The
+// child below the split is always the next node, so it needs no index.
+#pragma once
+
+#include <bit>
+#include <cstdint>
+
+namespace kdt::detail {
+
+inline constexpr std::uint32_t kLeafFlag = 3;
+inline constexpr std::uint32_t kMaxPayload = (1u << 30) - 1;
+
+struct NodeView {
+  std::uint64_t word;
+
+  bool isLeaf() const { return (word & 3u) == kLeafFlag; }
+  int axis() const { return static_cast<int>(word & 3u); }
+  std::uint32_t payload() const { return static_cast<std::uint32_t>(word) >> 2; }
+  std::uint32_t aboveChild() const { return payload(); }
+  std::uint32_t triangleCount() const { return payload(); }
+  std::uint32_t indexOffset() const { return static_cast<std::uint32_t>(word >> 32); }
+  float split() const { return std::bit_cast<float>(static_cast<std::uint32_t>(word >> 32)); }
+};
+
+inline std::uint64_t makeLeaf(std::uint32_t count, std::uint32_t offset) {
+  return (std::uint64_t{offset} << 32) | (std::uint64_t{count} << 2) | kLeafFlag;
+}
+
+inline std::uint64_t makeInterior(int axis, float split, std::uint32_t aboveChild) {
+  return (std::uint64_t{std::bit_cast<std::uint32_t>(split)} << 32) |
+         (std::uint64_t{aboveChild} << 2) | static_cast<std::uint32_t>(axis);
+}
+
+/// Moves an interior node's child link or a leaf's index offset when a subtree built on its own is
+/// appended behind `nodeBase` nodes and `indexBase` indices.
+inline std::uint64_t relocate(std::uint64_t word, std::uint32_t nodeBase, std::uint32_t indexBase) {
+  const NodeView n{word};
+  if (n.isLeaf()) return makeLeaf(n.triangleCount(), n.indexOffset() + indexBase);
+  return makeInterior(n.axis(), n.split(), n.aboveChild() + nodeBase);
+}
+
+}  // namespace kdt::detail

@@ -1,0 +1,148 @@
+// Front-to-back stack traversal of pbrt-v3's KdTreeAccel::Intersect (PBRT 3rd ed., §4.4.3), made
+// conservative: every ray/plane distance is widened by 2·gamma(3) of its magnitude, as pbrt-v4's
+// Bounds3::IntersectP widens the far slab distance, so that a split-plane distance rounded the
+// wrong way never culls the cell holding the hit. The cells' t-intervals only decide which nodes
+// are visited; the triangle tests themselves use the query's [tMin, closest t so far].
+#include <cmath>
+#include <limits>
+
+#include "kdtree/kdtree.h"
+#include "node.h"
+
+namespace kdt {
+namespace {
+
+constexpr float kEps = std::numeric_limits<float>::epsilon() * 0.5f;
+constexpr float kGamma3 = 3 * kEps / (1 - 3 * kEps);
+constexpr float kWiden = 2 * kGamma3;
+constexpr int kStackSize = 64;  // deeper than the build's depth cap (see build_sah.cpp)
+
+bool finite(Vec3 v) {
+  return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
+}
+
+/// Clips the ray to the box. Axes along which the ray does not move are tested by position, so
+/// that 0·inf never turns into NaN.
+bool clipToBox(const Ray& ray, const Vec3& inv, const Aabb& box, float& t0, float& t1) {
+  for (int a = 0; a < 3; ++a) {
+    if (ray.dir[a] == 0.0f) {
+      if (ray.org[a] < box.lo[a] || ray.org[a] > box.hi[a]) return false;
+      continue;
+    }
+    float tn = (box.lo[a] - ray.org[a]) * inv[a];
+    float tf = (box.hi[a] - ray.org[a]) * inv[a];
+    if (tn > tf) std::swap(tn, tf);
+    tn -= std::fabs(tn) * kWiden;
+    tf += std::fabs(tf) * kWiden;
+    t0 = std::max(t0, tn);
+    t1 = std::min(t1, tf);
+    if (t0 > t1) return false;
+  }
+  return true;
+}
+
+struct StackEntry {
+  std::uint32_t node;
+  float t0, t1;
+};
+
+/// The closest hit (AnyHit false) or the first hit found (AnyHit true) among the leaves' triangles.
+template <bool AnyHit, TriangleTest Test>
+Hit traverse(const std::vector<std::uint64_t>& nodes, const std::vector<std::uint32_t>& indices,
+             const std::vector<Triangle>& tris, const Aabb& bounds, const Ray& ray, float tMin,
+             float tMax) {
+  Hit hit;
+  if (nodes.empty() || !finite(ray.org) || !finite(ray.dir) || !(tMin <= tMax)) return hit;
+  if (ray.dir.x == 0.0f && ray.dir.y == 0.0f && ray.dir.z == 0.0f) return hit;
+  const Vec3 inv{1.0f / ray.dir.x, 1.0f / ray.dir.y, 1.0f / ray.dir.z};
+  float t0 = tMin, t1 = tMax;
+  if (!clipToBox(ray, inv, bounds, t0, t1)) return hit;
+  const WatertightRay wr(ray);
+  float best = tMax;
+
+  StackEntry stack[kStackSize];
+  int top = 0;
+  std::uint32_t index = 0;
+  for (;;) {
+    const detail::NodeView node{nodes[index]};
+    if (!node.isLeaf()) {
+      const int axis = node.axis();
+      const float split = node.split(), o = ray.org[axis], d = ray.dir[axis];
+      const std::uint32_t below = index + 1, above = node.aboveChild();
+      if (d == 0.0f) {
+        // Parallel to the plane: the ray stays on its side, or in the plane, where both sides
+        // (and the planar triangles put on either) must be seen.
+        if (o < split) {
+          index = below;
+        } else if (o > split) {
+          index = above;
+        } else {
+          stack[top++] = {above, t0, t1};
+          index = below;
+        }
+        continue;
+      }
+      const float tp = (split - o) * inv[axis];
+      const float err = std::fabs(tp) * kWiden;
+      const float tpLo = tp - err, tpHi = tp + err;
+      // On the plane, the near side is the one the ray comes from, so a planar triangle there at
+      // t = 0 is still tested.
+      const bool belowFirst = o < split || (o == split && d > 0.0f);
+      const std::uint32_t first = belowFirst ? below : above;
+      const std::uint32_t second = belowFirst ? above : below;
+      const bool visitFirst = tpHi >= t0, visitSecond = tpLo <= t1;
+      if (visitFirst && visitSecond) {
+        stack[top++] = {second, std::max(t0, tpLo), t1};
+        index = first;
+        t1 = std::min(t1, tpHi);
+      } else if (visitFirst) {
+        index = first;
+      } else {
+        index = second;
+      }
+      continue;
+    }
+
+    const std::uint32_t* ids = indices.data() + node.indexOffset();
+    for (std::uint32_t i = 0, n = node.triangleCount(); i < n; ++i) {
+      float t, u, v;
+      const bool found = Test == TriangleTest::Watertight
+                             ? intersectWatertight(wr, tris[ids[i]], tMin, best, t, u, v)
+                             : intersectMollerTrumbore(ray, tris[ids[i]], tMin, best, t, u, v);
+      if (!found) continue;
+      hit = {t, u, v, ids[i]};
+      if constexpr (AnyHit) return hit;
+      best = t;
+    }
+    // Pop the next cell; those starting beyond the closest hit cannot hold a closer one.
+    do {
+      if (top == 0) return hit;
+      --top;
+    } while (stack[top].t0 > best);
+    index = stack[top].node;
+    t0 = stack[top].t0;
+    t1 = stack[top].t1;
+  }
+}
+
+}  // namespace
+
+Hit KdTree::intersect(const Ray& ray, float tMin, float tMax) const {
+  if (config_.triangleTest == TriangleTest::Watertight)
+    return traverse<false, TriangleTest::Watertight>(nodes_, indices_, triangles_, bounds_, ray,
+                                                     tMin, tMax);
+  return traverse<false, TriangleTest::MollerTrumbore>(nodes_, indices_, triangles_, bounds_, ray,
+                                                       tMin, tMax);
+}
+
+bool KdTree::occluded(const Ray& ray, float tMin, float tMax) const {
+  if (config_.triangleTest == TriangleTest::Watertight)
+    return traverse<true, TriangleTest::Watertight>(nodes_, indices_, triangles_, bounds_, ray,
+                                                    tMin, tMax)
+        .valid();
+  return traverse<true, TriangleTest::MollerTrumbore>(nodes_, indices_, triangles_, bounds_, ray,
+                                                      tMin, tMax)
+      .valid();
+}
+
+}  // namespace kdt
