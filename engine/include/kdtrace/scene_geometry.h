@@ -19,6 +19,9 @@ struct SurfaceHit {
   glm::vec3 geometricNormal;  ///< unit, from the triangle's winding (v1-v0)×(v2-v0)
   glm::vec3 shadingNormal;    ///< unit, vertex normals interpolated with (u, v); geometric if none
   glm::vec2 uv{0.0f};         ///< texture coordinates (0 when the mesh has none)
+  /// Largest |coordinate| of the triangle's vertices: the scale of the rounding error in
+  /// `position`, which the secondary-ray offset is relative to.
+  float magnitude = 0.0f;
   const Material* material = nullptr;
   std::uint32_t mesh = 0;
   std::uint32_t triangle = 0;  ///< index within the mesh

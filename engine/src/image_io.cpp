@@ -1,0 +1,218 @@
+// The only file that includes OpenImageIO.
+#include "kdtrace/image_io.h"
+
+#include <unistd.h>
+
+#include <OpenImageIO/imageio.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cctype>
+#include <cmath>
+#include <cstring>
+#include <stdexcept>
+#include <string>
+#include <system_error>
+#include <vector>
+
+#include "kdtrace/error.h"
+
+namespace kdtrace {
+namespace {
+
+constexpr long long kMaxTextureSide = 16384;
+
+std::string lowerExtension(const std::filesystem::path& path) {
+  std::string ext = path.extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return char(std::tolower(c)); });
+  return ext;
+}
+
+/// sRGB transfer function (IEC 61966-2-1), encoded [0,1] -> linear.
+float srgbToLinear(float c) {
+  return c <= 0.04045f ? c / 12.92f : std::pow((c + 0.055f) / 1.055f, 2.4f);
+}
+
+/// "<stem>.tmp-<pid>-<n><ext>" beside the target: same folder (so rename is atomic), same
+/// extension (so OpenImageIO picks the same format), unique per process and call.
+std::filesystem::path temporaryPath(const std::filesystem::path& path) {
+  static std::atomic<unsigned> counter{0};
+  const std::string name = path.stem().string() + ".tmp-" + std::to_string(::getpid()) + "-" +
+                           std::to_string(counter.fetch_add(1)) + path.extension().string();
+  return path.parent_path() / name;
+}
+
+std::vector<std::uint8_t> pngPixels(const Image& image) {
+  std::vector<std::uint8_t> out(image.rgb.size() * 3);
+  for (std::size_t i = 0; i < image.rgb.size(); ++i)
+    for (int c = 0; c < 3; ++c) out[3 * i + c] = linearToSrgb8(image.rgb[i][c]);
+  return out;
+}
+
+/// One EXR pixel in OpenImageIO's native layout for the spec's per-channel formats.
+struct ExrAovPixel {
+  float r, g, b, z, nx, ny, nz;
+  std::uint32_t id;
+};
+static_assert(sizeof(ExrAovPixel) == 32);
+
+void writeWithOiio(const std::filesystem::path& file, const Image& image, bool png) {
+  const bool aovs = !png && !image.depth.empty();
+  OIIO::ImageSpec spec(image.width, image.height, aovs ? 8 : 3,
+                       png ? OIIO::TypeDesc::UINT8 : OIIO::TypeDesc::FLOAT);
+  std::vector<std::uint8_t> bytes;
+  std::vector<ExrAovPixel> aovPixels;
+  const void* data = image.rgb.data();
+  OIIO::TypeDesc format = OIIO::TypeDesc::FLOAT;
+  if (png) {
+    bytes = pngPixels(image);
+    data = bytes.data();
+    format = OIIO::TypeDesc::UINT8;
+  } else if (aovs) {
+    spec.channelnames = {"R", "G", "B", "Z", "N.X", "N.Y", "N.Z", "id"};
+    spec.channelformats.assign(8, OIIO::TypeDesc::FLOAT);
+    spec.channelformats[7] = OIIO::TypeDesc::UINT32;
+    spec.z_channel = 3;
+    aovPixels.resize(image.rgb.size());
+    for (std::size_t i = 0; i < image.rgb.size(); ++i) {
+      const glm::vec3 c = image.rgb[i], n = image.normal[i];
+      aovPixels[i] = {c.x, c.y, c.z, image.depth[i], n.x, n.y, n.z, image.primId[i]};
+    }
+    data = aovPixels.data();
+    format = OIIO::TypeDesc::UNKNOWN;  // native per-channel formats
+  }
+  auto out = OIIO::ImageOutput::create(file.string());
+  if (!out) throw std::runtime_error("cannot create a writer: " + OIIO::geterror());
+  if (!out->open(file.string(), spec) || !out->write_image(format, data) || !out->close())
+    throw std::runtime_error("cannot write " + file.string() + ": " + out->geterror());
+}
+
+struct RawImage {
+  int width = 0, height = 0, channels = 0;
+  std::vector<float> values;  ///< channels per pixel, linear
+  std::vector<std::string> names;
+  bool encoded = false;  ///< integer format: values are still sRGB-encoded
+};
+
+std::unique_ptr<OIIO::ImageInput> openInput(const std::filesystem::path& path) {
+  auto in = OIIO::ImageInput::open(path.string());
+  if (!in) throw InputError(path.string(), "cannot read image: " + OIIO::geterror());
+  return in;
+}
+
+RawImage readRaw(OIIO::ImageInput& in, const std::filesystem::path& path) {
+  const OIIO::ImageSpec& spec = in.spec();
+  RawImage raw;
+  raw.width = spec.width;
+  raw.height = spec.height;
+  raw.channels = spec.nchannels;
+  raw.names = spec.channelnames;
+  if (raw.width <= 0 || raw.height <= 0 || raw.channels <= 0)
+    throw InputError(path.string(), "image has no pixels");
+  if (raw.width > kMaxTextureSide || raw.height > kMaxTextureSide)
+    throw InputError(path.string(), "image of " + std::to_string(raw.width) + "x" +
+                                        std::to_string(raw.height) + " exceeds 16384x16384");
+  const OIIO::TypeDesc::BASETYPE base = OIIO::TypeDesc::BASETYPE(spec.format.basetype);
+  raw.encoded = !(base == OIIO::TypeDesc::HALF || base == OIIO::TypeDesc::FLOAT ||
+                  base == OIIO::TypeDesc::DOUBLE);
+  raw.values.resize(std::size_t(raw.width) * raw.height * raw.channels);
+  if (!in.read_image(0, 0, 0, raw.channels, OIIO::TypeDesc::FLOAT, raw.values.data()))
+    throw InputError(path.string(), "cannot read pixels: " + in.geterror());
+  return raw;
+}
+
+/// RGB from 1-2 channels (grey, grey + alpha), 3 (RGB) or 4+ (RGBA...: the rest dropped).
+std::vector<glm::vec3> rgbOf(const RawImage& raw) {
+  std::vector<glm::vec3> rgb(std::size_t(raw.width) * raw.height);
+  for (std::size_t i = 0; i < rgb.size(); ++i) {
+    const float* p = &raw.values[i * raw.channels];
+    glm::vec3 c = raw.channels < 3 ? glm::vec3(p[0]) : glm::vec3(p[0], p[1], p[2]);
+    if (raw.encoded) c = {srgbToLinear(c.x), srgbToLinear(c.y), srgbToLinear(c.z)};
+    rgb[i] = c;
+  }
+  return rgb;
+}
+
+int channelIndex(const RawImage& raw, const std::string& name) {
+  const auto it = std::find(raw.names.begin(), raw.names.end(), name);
+  return it == raw.names.end() ? -1 : int(it - raw.names.begin());
+}
+
+/// Fills the AOVs when the file has all their channels (as writeImage writes them).
+void readAovs(OIIO::ImageInput& in, const RawImage& raw, const std::filesystem::path& path,
+              Image& image) {
+  const int z = channelIndex(raw, "Z"), nx = channelIndex(raw, "N.X"),
+            ny = channelIndex(raw, "N.Y"), nz = channelIndex(raw, "N.Z"),
+            id = channelIndex(raw, "id");
+  if (z < 0 || nx < 0 || ny < 0 || nz < 0 || id < 0) return;
+  const std::size_t n = image.rgb.size();
+  image.depth.resize(n);
+  image.normal.resize(n);
+  image.primId.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const float* p = &raw.values[i * raw.channels];
+    image.depth[i] = p[z];
+    image.normal[i] = {p[nx], p[ny], p[nz]};
+  }
+  // Read as float the id would be normalised by 2^32 - 1; read it in its own type.
+  if (!in.read_image(0, 0, id, id + 1, OIIO::TypeDesc::UINT32, image.primId.data()))
+    throw InputError(path.string(), "cannot read the id channel: " + in.geterror());
+}
+
+}  // namespace
+
+std::uint8_t linearToSrgb8(float linear) {
+  if (!(linear > 0.0f)) return 0;  // also NaN
+  if (linear >= 1.0f) return 255;
+  const float s =
+      linear <= 0.0031308f ? 12.92f * linear : 1.055f * std::pow(linear, 1.0f / 2.4f) - 0.055f;
+  return std::uint8_t(std::lround(s * 255.0f));
+}
+
+std::uint32_t packRgba8(glm::vec3 linear) {
+  return std::uint32_t(linearToSrgb8(linear.x)) | (std::uint32_t(linearToSrgb8(linear.y)) << 8) |
+         (std::uint32_t(linearToSrgb8(linear.z)) << 16) | 0xFF000000u;
+}
+
+void writeImage(const std::filesystem::path& path, const Image& image) {
+  const std::string ext = lowerExtension(path);
+  if (ext != ".png" && ext != ".exr")
+    throw InputError(path.string(), "unknown image format '" + ext + "' (use .png or .exr)");
+  if (image.width <= 0 || image.height <= 0 ||
+      image.rgb.size() != std::size_t(image.width) * image.height)
+    throw InputError(path.string(), "image has no or inconsistent pixels");
+  const std::filesystem::path temp = temporaryPath(path);
+  try {
+    writeWithOiio(temp, image, ext == ".png");
+    std::filesystem::rename(temp, path);
+  } catch (const std::exception& e) {
+    std::error_code ignored;
+    std::filesystem::remove(temp, ignored);
+    throw InputError(path.string(), e.what());
+  }
+}
+
+Texture readTexture(const std::filesystem::path& path) {
+  auto in = openInput(path);
+  const RawImage raw = readRaw(*in, path);
+  Texture tex;
+  tex.name = path.string();
+  tex.width = raw.width;
+  tex.height = raw.height;
+  tex.texels = rgbOf(raw);
+  return tex;
+}
+
+Image readImage(const std::filesystem::path& path) {
+  auto in = openInput(path);
+  const RawImage raw = readRaw(*in, path);
+  Image image;
+  image.width = raw.width;
+  image.height = raw.height;
+  image.rgb = rgbOf(raw);
+  readAovs(*in, raw, path, image);
+  return image;
+}
+
+}  // namespace kdtrace

@@ -1,0 +1,146 @@
+#include "kdtrace/render.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <string>
+
+#include "camera_rays.h"
+#include "kdtrace/error.h"
+#include "sampler.h"
+#include "thread_pool.h"
+#include "whitted.h"
+
+namespace kdtrace {
+namespace {
+
+constexpr int kMaxSide = 65536;
+constexpr long long kMaxPixels = 1ll << 28;
+constexpr int kMaxSpp = 65536;
+constexpr int kMaxDepth = 64;
+
+void validate(const RenderSettings& s, int width, int height) {
+  if (width <= 0 || width > kMaxSide)
+    throw InputError("--width", "must be in [1, 65536], got " + std::to_string(width));
+  if (height <= 0 || height > kMaxSide)
+    throw InputError("--height", "must be in [1, 65536], got " + std::to_string(height));
+  if (static_cast<long long>(width) * height > kMaxPixels)
+    throw InputError("--width", "image of " + std::to_string(width) + "x" + std::to_string(height) +
+                                    " exceeds 2^28 pixels");
+  if (s.spp < 1 || s.spp > kMaxSpp)
+    throw InputError("--spp", "must be in [1, 65536], got " + std::to_string(s.spp));
+  if (s.maxDepth < 0 || s.maxDepth > kMaxDepth)
+    throw InputError("--max-depth", "must be in [0, 64], got " + std::to_string(s.maxDepth));
+  if (s.threads < 0 || s.threads > 4096)
+    throw InputError("--threads", "must be in [0, 4096], got " + std::to_string(s.threads));
+  if (s.tileSize < 1 || s.tileSize > 4096)
+    throw InputError("--tile-size", "must be in [1, 4096], got " + std::to_string(s.tileSize));
+}
+
+struct TileGrid {
+  int width, height, size, cols, rows;
+  int count() const { return cols * rows; }
+  TileRect rect(int tile) const {
+    const int tx = tile % cols, ty = tile / cols;
+    return {tx * size, ty * size, std::min(width, (tx + 1) * size),
+            std::min(height, (ty + 1) * size)};
+  }
+};
+
+/// Everything a worker needs to render one tile.
+struct TileRenderer {
+  const Scene& scene;
+  const SceneGeometry& geometry;
+  const RenderSettings& settings;
+  const CameraFrame& frame;
+  const WhittedIntegrator& integrator;
+  const RenderControl& control;
+  Image& image;
+
+  bool cancelled() const { return control.cancel && control.cancel->load(); }
+
+  glm::vec3 pixel(int x, int y, RayCounts& counts) const {
+    glm::vec3 sum(0.0f);
+    for (int s = 0; s < settings.spp; ++s) {
+      const glm::vec2 o = pixelSample(settings.aa, settings.spp, settings.seed, x, y, s);
+      ++counts.primary;
+      sum += integrator.trace(cameraRay(frame, float(x) + o.x, float(y) + o.y), 0, counts);
+    }
+    return sum / float(settings.spp);  // box filter
+  }
+
+  void aovs(int x, int y, RayCounts& counts) const {
+    const std::size_t i = std::size_t(y) * image.width + x;
+    ++counts.primary;
+    const kdt::Ray ray = cameraRay(frame, float(x) + 0.5f, float(y) + 0.5f);
+    const kdt::Hit hit =
+        geometry.accelerator().intersect(ray, 0.0f, std::numeric_limits<float>::infinity());
+    image.depth[i] = hit.t;
+    image.primId[i] = hit.prim;
+    image.normal[i] = hit.valid() ? geometry.surface(hit).shadingNormal : glm::vec3(0.0f);
+  }
+
+  void tile(const TileRect& r, RayCounts& counts) const {
+    for (int y = r.y0; y < r.y1; ++y) {
+      if (cancelled()) return;
+      for (int x = r.x0; x < r.x1; ++x) {
+        image.at(x, y) = pixel(x, y, counts);
+        if (settings.aovs) aovs(x, y, counts);
+      }
+    }
+  }
+};
+
+}  // namespace
+
+RenderResult render(const Scene& scene, const SceneGeometry& geometry,
+                    const RenderSettings& settings, const RenderControl& control) {
+  const auto start = std::chrono::steady_clock::now();
+  // 0 means the camera's size; a negative value stays and is refused by validate().
+  const int width = settings.width != 0 ? settings.width : scene.camera.width;
+  const int height = settings.height != 0 ? settings.height : scene.camera.height;
+  validate(settings, width, height);
+  const CameraFrame frame = makeCameraFrame(scene.camera, width, height);
+
+  RenderResult result;
+  Image& image = result.image;
+  image.width = width;
+  image.height = height;
+  const std::size_t pixels = std::size_t(width) * std::size_t(height);
+  image.rgb.assign(pixels, scene.background);
+  if (settings.aovs) {
+    image.depth.assign(pixels, std::numeric_limits<float>::infinity());
+    image.normal.assign(pixels, glm::vec3(0.0f));
+    image.primId.assign(pixels, kdt::kNoHit);
+  }
+
+  const TileGrid grid{width, height, settings.tileSize,
+                      (width + settings.tileSize - 1) / settings.tileSize,
+                      (height + settings.tileSize - 1) / settings.tileSize};
+  const int threads = resolveThreadCount(settings.threads, grid.count());
+  const WhittedIntegrator integrator(scene, geometry, settings.maxDepth);
+  const TileRenderer renderer{scene, geometry, settings, frame, integrator, control, image};
+  std::vector<RayCounts> perThread(static_cast<std::size_t>(threads));
+  std::atomic<int> tilesDone{0};
+  std::atomic<std::uint64_t> raysSoFar{0};
+
+  const bool complete = runPool(grid.count(), threads, control.cancel, [&](int tile, int worker) {
+    RayCounts counts;
+    const TileRect rect = grid.rect(tile);
+    renderer.tile(rect, counts);
+    perThread[std::size_t(worker)] += counts;
+    if (renderer.cancelled()) return;  // the tile may be unfinished: report it as not done
+    const int done = tilesDone.fetch_add(1) + 1;
+    const std::uint64_t rays = raysSoFar.fetch_add(counts.total()) + counts.total();
+    if (control.tileDone) control.tileDone(rect);
+    if (control.progress) control.progress(done, grid.count(), rays);
+  });
+
+  for (const RayCounts& c : perThread) result.rays += c;
+  result.cancelled = !complete || tilesDone.load() < grid.count();
+  result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return result;
+}
+
+}  // namespace kdtrace

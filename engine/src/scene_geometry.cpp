@@ -1,0 +1,100 @@
+#include "kdtrace/scene_geometry.h"
+
+#include <cmath>
+#include <string>
+
+#include "kdtrace/error.h"
+
+namespace kdtrace {
+namespace {
+
+kdt::Vec3 toKdt(glm::vec3 v) {
+  return {v.x, v.y, v.z};
+}
+
+std::string sceneName(const Scene& scene) {
+  return scene.source.empty() ? std::string("scene") : scene.source.string();
+}
+
+/// The tracer indexes meshes, materials and textures without checks, so a scene built in code gets
+/// the same guarantees a loaded one has.
+void validate(const Scene& scene) {
+  const std::string where = sceneName(scene);
+  for (const Texture& tex : scene.textures)
+    if (tex.width <= 0 || tex.height <= 0 ||
+        tex.texels.size() != std::size_t(tex.width) * std::size_t(tex.height))
+      throw InputError(where, "texture '" + tex.name + "' has no or inconsistent texels");
+  for (const Material& m : scene.materials)
+    if (m.diffuseTexture < -1 || m.diffuseTexture >= int(scene.textures.size()))
+      throw InputError(where, "material '" + m.name + "' names a missing texture");
+  for (const Mesh& mesh : scene.meshes) {
+    if (mesh.material < 0 || mesh.material >= int(scene.materials.size()))
+      throw InputError(where, "mesh '" + mesh.name + "' names a missing material");
+    if (!mesh.normals.empty() && mesh.normals.size() != mesh.positions.size())
+      throw InputError(where, "mesh '" + mesh.name + "' has normals not one per position");
+    if (!mesh.uvs.empty() && mesh.uvs.size() != mesh.positions.size())
+      throw InputError(where, "mesh '" + mesh.name + "' has uvs not one per position");
+    for (const glm::uvec3& t : mesh.triangles)
+      if (t.x >= mesh.positions.size() || t.y >= mesh.positions.size() ||
+          t.z >= mesh.positions.size())
+        throw InputError(where, "mesh '" + mesh.name + "' has a vertex index out of range");
+  }
+}
+
+float maxAbs(glm::vec3 v) {
+  return std::max(std::fabs(v.x), std::max(std::fabs(v.y), std::fabs(v.z)));
+}
+
+/// Normalises, or returns `fallback` when the vector has no direction (zero or non-finite length).
+glm::vec3 unitOr(glm::vec3 v, glm::vec3 fallback) {
+  const float len = glm::length(v);
+  return (len > 0.0f && std::isfinite(len)) ? v / len : fallback;
+}
+
+}  // namespace
+
+SceneGeometry::SceneGeometry(const Scene& scene, const AcceleratorOptions& options)
+    : scene_(scene) {
+  validate(scene);
+  std::vector<kdt::Triangle> triangles;
+  triangles.reserve(scene.triangleCount());
+  for (std::uint32_t m = 0; m < scene.meshes.size(); ++m) {
+    const Mesh& mesh = scene.meshes[m];
+    firstPrim_.push_back(std::uint32_t(triangles.size()));
+    for (const glm::uvec3& t : mesh.triangles) {
+      triangles.push_back(
+          {toKdt(mesh.positions[t.x]), toKdt(mesh.positions[t.y]), toKdt(mesh.positions[t.z])});
+      meshOfPrim_.push_back(m);
+    }
+  }
+  accelerator_ = makeAccelerator(std::move(triangles), options);
+}
+
+SurfaceHit SceneGeometry::surface(const kdt::Hit& hit) const {
+  SurfaceHit s;
+  s.mesh = meshOfPrim_.at(hit.prim);
+  s.triangle = hit.prim - firstPrim_[s.mesh];
+  const Mesh& mesh = scene_.meshes[s.mesh];
+  s.material = &scene_.materials[std::size_t(mesh.material)];
+  const glm::uvec3 idx = mesh.triangles[s.triangle];
+  const glm::vec3 p0 = mesh.positions[idx.x], p1 = mesh.positions[idx.y],
+                  p2 = mesh.positions[idx.z];
+  const float w = 1.0f - hit.u - hit.v;
+
+  s.position = w * p0 + hit.u * p1 + hit.v * p2;
+  s.magnitude = std::max(maxAbs(p0), std::max(maxAbs(p1), maxAbs(p2)));
+  // The tracer only hits non-degenerate triangles, so the cross product has a direction; the
+  // fallback keeps a hand-made Hit on a degenerate one from producing NaN.
+  s.geometricNormal = unitOr(glm::cross(p1 - p0, p2 - p0), glm::vec3(0.0f, 0.0f, 1.0f));
+  s.shadingNormal = s.geometricNormal;
+  if (!mesh.normals.empty()) {
+    const glm::vec3 n =
+        w * mesh.normals[idx.x] + hit.u * mesh.normals[idx.y] + hit.v * mesh.normals[idx.z];
+    s.shadingNormal = unitOr(n, s.geometricNormal);
+  }
+  if (!mesh.uvs.empty())
+    s.uv = w * mesh.uvs[idx.x] + hit.u * mesh.uvs[idx.y] + hit.v * mesh.uvs[idx.z];
+  return s;
+}
+
+}  // namespace kdtrace

@@ -1,0 +1,122 @@
+#include "whitted.h"
+
+#include <cmath>
+#include <limits>
+
+#include "ray_offset.h"
+#include "texture_sampling.h"
+
+namespace kdtrace {
+namespace {
+
+kdt::Vec3 toKdt(glm::vec3 v) {
+  return {v.x, v.y, v.z};
+}
+
+bool anyPositive(glm::vec3 v) {
+  return v.x > 0.0f || v.y > 0.0f || v.z > 0.0f;
+}
+
+}  // namespace
+
+bool refractDirection(glm::vec3 d, glm::vec3 n, float eta, glm::vec3& out) {
+  const float cosI = -glm::dot(n, d);
+  const float sin2T = eta * eta * std::max(0.0f, 1.0f - cosI * cosI);
+  if (sin2T >= 1.0f) return false;
+  const float cosT = std::sqrt(1.0f - sin2T);
+  out = glm::normalize(eta * d + (eta * cosI - cosT) * n);
+  return true;
+}
+
+WhittedIntegrator::WhittedIntegrator(const Scene& scene, const SceneGeometry& geometry,
+                                     int maxDepth)
+    : scene_(scene), geometry_(geometry), maxDepth_(maxDepth) {}
+
+glm::vec3 WhittedIntegrator::trace(const kdt::Ray& ray, int depth, RayCounts& counts) const {
+  const kdt::Hit hit =
+      geometry_.accelerator().intersect(ray, 0.0f, std::numeric_limits<float>::infinity());
+  if (!hit.valid()) return scene_.background;
+  return shade(geometry_.surface(hit), {ray.dir.x, ray.dir.y, ray.dir.z}, depth, counts);
+}
+
+glm::vec3 WhittedIntegrator::shade(const SurfaceHit& hit, glm::vec3 dir, int depth,
+                                   RayCounts& counts) const {
+  const Material& m = *hit.material;
+  // Shade the side the ray arrives from.
+  const glm::vec3 n =
+      glm::dot(hit.shadingNormal, dir) > 0.0f ? -hit.shadingNormal : hit.shadingNormal;
+  glm::vec3 texture(1.0f);
+  if (m.diffuseTexture >= 0)
+    texture = sampleBilinear(scene_.textures[std::size_t(m.diffuseTexture)], hit.uv);
+  const glm::vec3 kd = m.kd * texture;
+  glm::vec3 colour = scene_.ambient * m.ka * texture + directLight(hit, n, -dir, kd, counts);
+  if (depth >= maxDepth_) return colour;
+
+  glm::vec3 reflectWeight = m.kr;
+  if (anyPositive(m.kt)) {
+    // Entering or leaving is a property of the triangle's orientation, not of the interpolated
+    // normal: the geometric normal points out of the object.
+    const bool entering = glm::dot(dir, hit.geometricNormal) < 0.0f;
+    const float eta = entering ? 1.0f / m.ior : m.ior;
+    glm::vec3 refracted;
+    if (refractDirection(dir, n, eta, refracted)) {
+      ++counts.refraction;
+      colour += m.kt * spawn(hit, refracted, depth, counts);
+    } else {
+      reflectWeight += m.kt;  // total internal reflection
+    }
+  }
+  if (anyPositive(reflectWeight)) {
+    ++counts.reflection;
+    colour += reflectWeight * spawn(hit, reflectDirection(dir, n), depth, counts);
+  }
+  return colour;
+}
+
+glm::vec3 WhittedIntegrator::spawn(const SurfaceHit& hit, glm::vec3 dir, int depth,
+                                   RayCounts& counts) const {
+  const glm::vec3 org = offsetRayOrigin(hit.position, hit.geometricNormal, hit.magnitude, dir);
+  return trace({toKdt(org), toKdt(dir)}, depth + 1, counts);
+}
+
+glm::vec3 WhittedIntegrator::directLight(const SurfaceHit& hit, glm::vec3 n, glm::vec3 toViewer,
+                                         glm::vec3 kd, RayCounts& counts) const {
+  const Material& m = *hit.material;
+  // The geometric side the viewer is on: a light on the other side is blocked by the surface
+  // itself, whatever the interpolated normal says.
+  const float viewerSide = glm::dot(hit.geometricNormal, toViewer);
+  glm::vec3 sum(0.0f);
+  for (const Light& light : scene_.lights) {
+    glm::vec3 toLight;
+    float tMax = std::numeric_limits<float>::infinity();
+    glm::vec3 intensity = light.intensity;
+    if (light.type == Light::Type::Point) {
+      toLight = light.position - hit.position;
+      const float d2 = glm::dot(toLight, toLight);
+      if (!(d2 > 0.0f)) continue;
+      if (light.inverseSquare) intensity /= d2;
+      tMax = kShadowRayEnd;  // toLight is unnormalised: t = 1 is the light
+    } else {
+      toLight = -light.direction;
+    }
+    const glm::vec3 l = glm::normalize(toLight);
+    const float cosTheta = glm::dot(n, l);
+    if (!(cosTheta > 0.0f) || glm::dot(hit.geometricNormal, l) * viewerSide <= 0.0f) continue;
+    if (!unoccluded(hit, toLight, tMax, counts)) continue;
+    const glm::vec3 r = reflectDirection(-l, n);
+    const float rv = std::max(0.0f, glm::dot(r, toViewer));
+    sum += intensity * (kd * cosTheta + m.ks * std::pow(rv, m.shininess));
+  }
+  return sum;
+}
+
+bool WhittedIntegrator::unoccluded(const SurfaceHit& hit, glm::vec3 toLight, float tMax,
+                                   RayCounts& counts) const {
+  ++counts.shadow;
+  const glm::vec3 org = offsetRayOrigin(hit.position, hit.geometricNormal, hit.magnitude, toLight);
+  // The offset origin is a few ulps from the hit point, so the segment to the light keeps its
+  // direction vector toLight: t = 1 is (almost exactly) the light.
+  return !geometry_.accelerator().occluded({toKdt(org), toKdt(toLight)}, 0.0f, tMax);
+}
+
+}  // namespace kdtrace
