@@ -85,9 +85,10 @@ Hit traverse(const std::vector<std::uint64_t>& nodes, const std::vector<std::uin
       const float tp = (split - o) * inv[axis];
       const float err = std::fabs(tp) * kWiden;
       const float tpLo = tp - err, tpHi = tp + err;
-      // On the plane, the near side is the one the ray comes from, so a planar triangle there at
-      // t = 0 is still tested.
-      const bool belowFirst = o < split || (o == split && d > 0.0f);
+      // The ray is below the plane for t < tp when it moves up, above it when it moves down, so
+      // the sign of d alone orders the children: this also holds for a ray starting on the plane,
+      // whose first child is then seen on [t0, 0], where a planar triangle at t = 0 may lie.
+      const bool belowFirst = d > 0.0f;
       const std::uint32_t first = belowFirst ? below : above;
       const std::uint32_t second = belowFirst ? above : below;
       const bool visitFirst = tpHi >= t0, visitSecond = tpLo <= t1;

@@ -66,6 +66,10 @@ class KdTree {
   const Stats& stats() const { return stats_; }
   const Aabb& bounds() const { return bounds_; }
   const std::vector<Triangle>& triangles() const { return triangles_; }
+  /// The packed 8-byte nodes (layout in kdtree/src/node.h) and the leaves' triangle ids: for tests
+  /// that compare trees and for memory accounting.
+  const std::vector<std::uint64_t>& nodeWords() const { return nodes_; }
+  const std::vector<std::uint32_t>& leafIndices() const { return indices_; }
 
  private:
   struct Node;  // 8 bytes, defined in the build

@@ -1,0 +1,169 @@
+// Scenes, rays and the brute-force reference shared by the kd-tree tests. Every generator takes a
+// seed, so each failure can be reproduced from the message it prints.
+#pragma once
+
+#include <cmath>
+#include <cstdint>
+#include <random>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "kdtree/kdtree.h"
+
+namespace kdt::testing {
+
+inline std::string str(Vec3 v) {
+  std::ostringstream s;
+  s.precision(9);
+  s << "(" << v.x << ", " << v.y << ", " << v.z << ")";
+  return s.str();
+}
+
+inline std::string str(const Ray& r, float tMin, float tMax) {
+  std::ostringstream s;
+  s.precision(9);
+  s << "ray org " << str(r.org) << " dir " << str(r.dir) << " t in [" << tMin << ", " << tMax
+    << "]";
+  return s.str();
+}
+
+/// Tests every usable triangle: the answer the tree must reproduce.
+inline Hit bruteForce(const std::vector<Triangle>& tris, const Ray& ray, float tMin, float tMax,
+                      TriangleTest test = TriangleTest::Watertight) {
+  Hit hit;
+  const bool finiteRay = std::isfinite(ray.org.x) && std::isfinite(ray.org.y) &&
+                         std::isfinite(ray.org.z) && std::isfinite(ray.dir.x) &&
+                         std::isfinite(ray.dir.y) && std::isfinite(ray.dir.z);
+  if (!finiteRay || !(tMin <= tMax)) return hit;
+  if (ray.dir.x == 0.0f && ray.dir.y == 0.0f && ray.dir.z == 0.0f) return hit;
+  const WatertightRay wr(ray);
+  for (std::uint32_t i = 0; i < tris.size(); ++i) {
+    if (isDegenerate(tris[i])) continue;
+    float t, u, v;
+    const bool found = test == TriangleTest::Watertight
+                           ? intersectWatertight(wr, tris[i], tMin, tMax, t, u, v)
+                           : intersectMollerTrumbore(ray, tris[i], tMin, tMax, t, u, v);
+    if (found) {
+      tMax = t;
+      hit = {t, u, v, i};
+    }
+  }
+  return hit;
+}
+
+/// Empty when the tree's answer agrees with brute force (same t within 1e-6 relative, and the
+/// same triangle or one hit at that t); otherwise what differs.
+inline std::string compare(const KdTree& tree, const Ray& ray, float tMin, float tMax,
+                           TriangleTest test = TriangleTest::Watertight) {
+  const Hit want = bruteForce(tree.triangles(), ray, tMin, tMax, test);
+  const Hit got = tree.intersect(ray, tMin, tMax);
+  std::ostringstream s;
+  s.precision(9);
+  if (want.valid() != got.valid()) {
+    s << (want.valid() ? "tree misses" : "tree hits") << " (brute force prim " << want.prim << " t "
+      << want.t << ", tree prim " << got.prim << " t " << got.t << ") ";
+  } else if (want.valid()) {
+    const bool sameT = std::fabs(got.t - want.t) <= 1e-6f * std::fabs(want.t) || got.t == want.t;
+    if (!sameT) s << "t differs: brute force " << want.t << " tree " << got.t << " ";
+    if (got.prim != want.prim) {
+      const Hit own = bruteForce({tree.triangles()[got.prim]}, ray, tMin, tMax, test);
+      if (!own.valid() || own.t != got.t)
+        s << "tree's prim " << got.prim << " is not hit at t " << got.t << " ";
+    }
+  }
+  if (tree.occluded(ray, tMin, tMax) != want.valid()) s << "occluded disagrees ";
+  const std::string message = s.str();
+  return message.empty() ? message : message + "for " + str(ray, tMin, tMax);
+}
+
+inline Vec3 lerp(const Aabb& box, Vec3 f) {
+  return {box.lo.x + f.x * (box.hi.x - box.lo.x), box.lo.y + f.y * (box.hi.y - box.lo.y),
+          box.lo.z + f.z * (box.hi.z - box.lo.z)};
+}
+
+/// Rays for the agreement tests: half aimed at a random point of a random triangle (so that most
+/// hit), half with a random direction; origins in a box 1.5 times the scene's; a quarter are
+/// segments with a random [tMin, tMax].
+class RayGenerator {
+ public:
+  RayGenerator(const std::vector<Triangle>& tris, const Aabb& bounds, std::uint32_t seed)
+      : tris_(tris), rng_(seed) {
+    box_ = bounds;
+    if (box_.empty()) box_ = {{-1, -1, -1}, {1, 1, 1}};
+    const Vec3 e = box_.extent();
+    const float pad = std::max({e.x, e.y, e.z, std::fabs(box_.lo.x) * 1e-3f}) * 0.25f;
+    box_.lo = box_.lo - Vec3{pad, pad, pad};
+    box_.hi = box_.hi + Vec3{pad, pad, pad};
+  }
+
+  void next(Ray& ray, float& tMin, float& tMax) {
+    ray.org = lerp(box_, {u01(), u01(), u01()});
+    if (!tris_.empty() && u01() < 0.5f) {
+      const Triangle& t =
+          tris_[std::uniform_int_distribution<std::size_t>(0, tris_.size() - 1)(rng_)];
+      float a = u01(), b = u01();
+      if (a + b > 1) a = 1 - a, b = 1 - b;
+      ray.dir = (t.v0 + (t.v1 - t.v0) * a + (t.v2 - t.v0) * b) - ray.org;
+    } else {
+      ray.dir = {n01(), n01(), n01()};
+    }
+    tMin = 0.0f;
+    tMax = std::numeric_limits<float>::infinity();
+    if (u01() < 0.25f) {
+      tMin = u01() * 0.5f;
+      tMax = tMin + u01() * 2.0f;
+    }
+  }
+
+  float u01() { return std::uniform_real_distribution<float>(0.0f, 1.0f)(rng_); }
+  float n01() { return std::normal_distribution<float>(0.0f, 1.0f)(rng_); }
+
+ private:
+  const std::vector<Triangle>& tris_;
+  std::mt19937 rng_;
+  Aabb box_;
+};
+
+/// `n` triangles with random vertices around random centres in `box`, of size up to `size`.
+inline std::vector<Triangle> randomSoup(std::size_t n, const Aabb& box, float size,
+                                        std::uint32_t seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<float> u(0.0f, 1.0f), s(-size, size);
+  std::vector<Triangle> tris;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec3 c = lerp(box, {u(rng), u(rng), u(rng)});
+    const Vec3 e = box.extent();
+    auto vertex = [&] { return c + Vec3{s(rng) * e.x, s(rng) * e.y, s(rng) * e.z}; };
+    tris.push_back({vertex(), vertex(), vertex()});
+  }
+  return tris;
+}
+
+/// Axis-aligned unit cubes on an integer lattice, two triangles a face: vertices, edges and faces
+/// all lie on the planes the build splits at.
+inline std::vector<Triangle> latticeCubes(int n) {
+  std::vector<Triangle> tris;
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j)
+      for (int k = 0; k < n; ++k) {
+        if ((i + j + k) % 2) continue;
+        const float x = 2.0f * i, y = 2.0f * j, z = 2.0f * k;
+        for (int axis = 0; axis < 3; ++axis)
+          for (int side = 0; side < 2; ++side) {
+            Vec3 p[4];
+            for (int c = 0; c < 4; ++c) {
+              Vec3 v{x, y, z};
+              v[axis] += float(side);
+              v[(axis + 1) % 3] += float(c == 1 || c == 2);
+              v[(axis + 2) % 3] += float(c >= 2);
+              p[c] = v;
+            }
+            tris.push_back({p[0], p[1], p[2]});
+            tris.push_back({p[0], p[2], p[3]});
+          }
+      }
+  return tris;
+}
+
+}  // namespace kdt::testing
