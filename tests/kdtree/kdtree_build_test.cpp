@@ -1,0 +1,81 @@
+// Properties of the built tree itself: determinism across thread counts, and figures that agree
+// with the node array.
+#include <gtest/gtest.h>
+
+#include "../../kdtree/src/node.h"
+#include "kdtree_test_support.h"
+
+namespace kdt::testing {
+namespace {
+
+TEST(KdTree, TreeIsIdenticalForAnyThreadCount) {
+  const std::vector<Triangle> tris = randomSoup(30000, {{0, 0, 0}, {1, 1, 1}}, 0.01f, 41);
+  Config one;
+  one.threads = 1;
+  const KdTree reference(tris, one);
+  for (int threads : {2, 3, 8}) {
+    Config c;
+    c.threads = threads;
+    const KdTree tree(tris, c);
+    EXPECT_EQ(tree.nodeWords(), reference.nodeWords()) << threads << " threads";
+    EXPECT_EQ(tree.leafIndices(), reference.leafIndices()) << threads << " threads";
+    EXPECT_EQ(tree.stats().sahCost, reference.stats().sahCost) << threads << " threads";
+  }
+}
+
+TEST(KdTree, StatsDescribeTheNodeArray) {
+  const std::vector<Triangle> tris = randomSoup(5000, {{0, 0, 0}, {1, 1, 1}}, 0.02f, 42);
+  const KdTree tree(tris);
+  const Stats& s = tree.stats();
+  EXPECT_EQ(s.triangles, tris.size());
+  EXPECT_EQ(s.nodes, tree.nodeWords().size());
+  EXPECT_EQ(s.nodes, 2 * s.leaves - 1);  // a full binary tree
+  EXPECT_EQ(s.indices, tree.leafIndices().size());
+  EXPECT_GE(s.indices, tris.size());  // every triangle in at least one leaf
+  EXPECT_EQ(s.bytes, s.nodes * 8 + s.indices * 4 + tris.size() * sizeof(Triangle));
+  EXPECT_LE(s.maxDepth, int(8 + 1.3 * std::log2(5000.0)));
+  EXPECT_GT(s.meanLeafDepth, 5.0);
+  EXPECT_GT(s.emptyLeaves, 0u);
+  EXPECT_GT(s.peakBuildBytes, s.nodes * 8 + s.indices * 4);
+  EXPECT_GT(s.buildSeconds, 0.0);
+  // The SAH must expect far less work than testing everything (cost K_I·N for one leaf).
+  EXPECT_LT(s.sahCost, 0.05 * Config{}.intersectionCost * tris.size());
+  std::size_t referenced = 0;
+  for (std::uint64_t w : tree.nodeWords()) {
+    const detail::NodeView n{w};
+    if (n.isLeaf()) referenced += n.triangleCount();
+  }
+  EXPECT_EQ(referenced, s.indices);
+  EXPECT_NEAR(s.meanTrianglesPerLeaf, double(s.indices) / double(s.leaves - s.emptyLeaves), 1e-9);
+}
+
+TEST(KdTree, NodesAreEightBytes) {
+  const KdTree tree(randomSoup(100, {{0, 0, 0}, {1, 1, 1}}, 0.1f, 43));
+  EXPECT_EQ(sizeof(tree.nodeWords()[0]), 8u);
+}
+
+TEST(KdTree, MaxDepthZeroGivesOneLeafThatStillAnswers) {
+  const std::vector<Triangle> tris = randomSoup(200, {{0, 0, 0}, {1, 1, 1}}, 0.1f, 44);
+  Config c;
+  c.maxDepth = 0;
+  const KdTree tree(tris, c);
+  EXPECT_EQ(tree.stats().nodes, 1u);
+  RayGenerator rays(tris, tree.bounds(), 45);
+  for (int i = 0; i < 2000; ++i) {
+    Ray r;
+    float t0, t1;
+    rays.next(r, t0, t1);
+    const std::string problem = compare(tree, r, t0, t1);
+    ASSERT_TRUE(problem.empty()) << problem;
+  }
+}
+
+TEST(KdTree, IdenticalTrianglesEndInOneLeafInsteadOfDeepRecursion) {
+  const std::vector<Triangle> tris(1000, Triangle{{0, 0, 0}, {1, 0, 0}, {0, 1, 1}});
+  const KdTree tree(tris);
+  EXPECT_LE(tree.stats().nodes, 64u);
+  EXPECT_TRUE(tree.intersect({{0.2f, 0.2f, 5.0f}, {0, 0, -1}}, 0, 100).valid());
+}
+
+}  // namespace
+}  // namespace kdt::testing

@@ -1,0 +1,132 @@
+// Rays that stress the traversal's arithmetic: parallel to split planes, starting on them, with
+// signed zeros, NaN and infinities; and every triangle must be reachable.
+#include <gtest/gtest.h>
+
+#include <limits>
+
+#include "kdtree_test_support.h"
+
+namespace kdt::testing {
+namespace {
+
+constexpr float kInf = std::numeric_limits<float>::infinity();
+constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
+
+int countFailures(const KdTree& tree, const Ray& ray, float tMin, float tMax, int& failures) {
+  const std::string problem = compare(tree, ray, tMin, tMax);
+  if (!problem.empty() && ++failures <= 5) ADD_FAILURE() << problem;
+  return failures;
+}
+
+/// Origins on the planes the build splits at (vertex coordinates of the lattice), directions
+/// along the axes with +0 and -0 in the other components, and directions with one zero
+/// component so that the ray runs inside a split plane.
+TEST(KdTree, AgreesOnAxisParallelRaysStartingOnSplitPlanes) {
+  const std::vector<Triangle> tris = latticeCubes(4);
+  const KdTree tree(tris);
+  std::mt19937 rng(31);
+  std::uniform_int_distribution<int> cell(-1, 8);
+  std::uniform_real_distribution<float> u(-1.0f, 1.0f);
+  int failures = 0;
+  for (int i = 0; i < 20000; ++i) {
+    const Vec3 org{float(cell(rng)), float(cell(rng)), float(cell(rng))};
+    const int axis = i % 3;
+    Vec3 dir;
+    if (i % 2 == 0) {
+      dir = {(i & 4) ? -0.0f : 0.0f, (i & 8) ? -0.0f : 0.0f, (i & 16) ? -0.0f : 0.0f};
+      dir[axis] = u(rng) < 0 ? -1.0f : 1.0f;
+    } else {
+      dir = {u(rng), u(rng), u(rng)};
+      dir[axis] = (i & 4) ? -0.0f : 0.0f;
+    }
+    countFailures(tree, {org, dir}, 0.0f, kInf, failures);
+    countFailures(tree, {org, dir}, 0.5f, 3.0f, failures);
+  }
+}
+
+/// Rays inside the plane of a flat scene and rays grazing the scene's box faces.
+TEST(KdTree, AgreesOnRaysInsideTheSceneOfCoplanarTriangles) {
+  std::vector<Triangle> tris = randomSoup(200, {{0, 0, 0}, {1, 1, 1}}, 0.1f, 32);
+  for (Triangle& t : tris) t.v0.z = t.v1.z = t.v2.z = 0.5f;
+  const KdTree tree(tris);
+  std::mt19937 rng(33);
+  std::uniform_real_distribution<float> u(-0.2f, 1.2f);
+  int failures = 0;
+  for (int i = 0; i < 20000; ++i) {
+    const Vec3 org{u(rng), u(rng), (i % 3 == 0) ? 0.5f : u(rng)};
+    Vec3 dir{u(rng) - 0.5f, u(rng) - 0.5f, (i % 3 == 0) ? ((i & 1) ? -0.0f : 0.0f) : u(rng) - 0.5f};
+    countFailures(tree, {org, dir}, 0.0f, kInf, failures);
+  }
+}
+
+TEST(KdTree, SignedZeroDirectionsGiveTheSameAnswer) {
+  const std::vector<Triangle> tris = latticeCubes(3);
+  const KdTree tree(tris);
+  for (int mask = 0; mask < 8; ++mask) {
+    const Vec3 dir{(mask & 1) ? -0.0f : 0.0f, 1.0f, (mask & 2) ? -0.0f : 0.0f};
+    const Hit h = tree.intersect({{0.5f, -3.0f, 0.5f}, dir}, 0.0f, kInf);
+    ASSERT_TRUE(h.valid()) << "mask " << mask;
+    EXPECT_EQ(h.t, 3.0f) << "mask " << mask;
+  }
+}
+
+TEST(KdTree, NonFiniteAndEmptyRaysMiss) {
+  const KdTree tree(latticeCubes(3));
+  const Vec3 good{0.5f, -3.0f, 0.5f}, up{0.0f, 1.0f, 0.0f};
+  const std::vector<Ray> rays = {{{kNaN, 0, 0}, up},   {good, {kNaN, 1, 0}},
+                                 {{kInf, 0, 0}, up},   {{-kInf, 0.5f, 0.5f}, {1, 0, 0}},
+                                 {good, {0, kInf, 0}}, {good, {kInf, -kInf, kNaN}},
+                                 {good, {0, 0, 0}},    {good, {-0.0f, -0.0f, -0.0f}}};
+  for (const Ray& r : rays) {
+    EXPECT_FALSE(tree.intersect(r, 0.0f, kInf).valid()) << str(r, 0.0f, kInf);
+    EXPECT_FALSE(tree.occluded(r, 0.0f, kInf)) << str(r, 0.0f, kInf);
+  }
+  EXPECT_FALSE(tree.intersect({good, up}, kNaN, kInf).valid());
+  EXPECT_FALSE(tree.intersect({good, up}, 0.0f, kNaN).valid());
+  EXPECT_FALSE(tree.intersect({good, up}, 5.0f, 1.0f).valid());
+  EXPECT_TRUE(tree.intersect({good, up}, 0.0f, kInf).valid());  // the same ray, sane, hits
+}
+
+/// A ray aimed at each triangle's centroid, limited to a short interval around it, finds it (or
+/// one at the same t).
+TEST(KdTree, EveryTriangleCanBeHit) {
+  std::vector<Triangle> tris = randomSoup(2000, {{0, 0, 0}, {1, 1, 1}}, 0.05f, 34);
+  const std::vector<Triangle> cubes = latticeCubes(3);
+  tris.insert(tris.end(), cubes.begin(), cubes.end());
+  const KdTree tree(tris);
+  std::mt19937 rng(35);
+  std::normal_distribution<float> n(0.0f, 1.0f);
+  for (std::uint32_t i = 0; i < tris.size(); ++i) {
+    const Triangle& t = tris[i];
+    const Vec3 c = (t.v0 + t.v1 + t.v2) * (1.0f / 3.0f);
+    const Vec3 dir{n(rng), n(rng), n(rng)};
+    const Ray ray{c - dir * 2.0f, dir};
+    const Hit h = tree.intersect(ray, 1.999f, 2.001f);
+    ASSERT_TRUE(h.valid()) << "triangle " << i << " not hit by " << str(ray, 1.999f, 2.001f);
+    const Hit want = bruteForce(tris, ray, 1.999f, 2.001f);
+    EXPECT_TRUE(h.prim == i || h.t == want.t)
+        << "triangle " << i << ": " << str(ray, 1.999f, 2.001f);
+  }
+}
+
+TEST(KdTree, DegenerateTrianglesKeepTheirIdsAndAreNeverHit) {
+  std::vector<Triangle> tris = {
+      {{0, 0, 0}, {1, 0, 0}, {2, 0, 0}},  // collinear
+      {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}},  // a point
+      {{0, 0, kNaN}, {1, 0, 0}, {0, 1, 0}}, {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}},
+      {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}},  // a duplicate: not degenerate
+  };
+  const KdTree tree(tris);
+  ASSERT_EQ(tree.triangles().size(), 5u);
+  EXPECT_TRUE(isDegenerate(tris[0]) && isDegenerate(tris[1]) && isDegenerate(tris[2]));
+  EXPECT_FALSE(isDegenerate(tris[3]));
+  EXPECT_EQ(tree.stats().indices, 2u);
+  const Hit h = tree.intersect({{0.25f, 0.25f, 1.0f}, {0, 0, -1}}, 0.0f, kInf);
+  ASSERT_TRUE(h.valid());
+  EXPECT_TRUE(h.prim == 3 || h.prim == 4);
+  EXPECT_FALSE(tree.intersect({{0.5f, 0.0f, 1.0f}, {0, 0, -1}}, 0.0f, 0.5f).valid());
+  EXPECT_FALSE(tree.occluded({{1.5f, 0.0f, 1.0f}, {0, 0, -1}}, 0.0f, kInf));
+}
+
+}  // namespace
+}  // namespace kdt::testing
