@@ -1,0 +1,371 @@
+#include "scene_json.h"
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <initializer_list>
+#include <map>
+#include <string_view>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "kdtrace/error.h"
+#include "mesh_file.h"
+#include "mesh_utils.h"
+#include "scene_assembly.h"
+#include "shapes.h"
+
+namespace kdtrace {
+namespace {
+
+namespace fs = std::filesystem;
+using json = nlohmann::json;
+
+/// Typed, range-checked access to JSON values. `where` is the key path used in messages.
+class Reader {
+ public:
+  explicit Reader(std::string file) : file_(std::move(file)) {}
+  const std::string& file() const { return file_; }
+
+  [[noreturn]] void fail(const std::string& where, const std::string& what) const {
+    throw InputError(file_, where + ": " + what);
+  }
+
+  /// `j` must be an object whose keys are all in `allowed`.
+  void keys(const json& j, const std::string& where,
+            std::initializer_list<std::string_view> allowed) const {
+    if (!j.is_object()) fail(where, "expected an object, got " + std::string(j.type_name()));
+    for (const auto& [key, value] : j.items())
+      if (std::find(allowed.begin(), allowed.end(), key) == allowed.end())
+        fail(where, "unknown key \"" + key + "\"");
+  }
+
+  static std::string at(const std::string& where, const std::string& key) {
+    return where.empty() ? key : where + "." + key;
+  }
+
+  float number(const json& j, const std::string& where) const {
+    if (!j.is_number()) fail(where, "expected a number, got " + std::string(j.type_name()));
+    const float v = j.get<float>();
+    if (!std::isfinite(v)) fail(where, "number is not finite (or too large for a float)");
+    return v;
+  }
+
+  int integer(const json& j, const std::string& where) const {
+    if (!j.is_number_integer())
+      fail(where, "expected an integer, got " + std::string(j.type_name()));
+    const auto v = j.get<std::int64_t>();
+    if (v < -(1ll << 31) || v >= (1ll << 31)) fail(where, "integer out of range");
+    return int(v);
+  }
+
+  std::string string(const json& j, const std::string& where) const {
+    if (!j.is_string()) fail(where, "expected a string, got " + std::string(j.type_name()));
+    return j.get<std::string>();
+  }
+
+  template <int N>
+  glm::vec<N, float> vec(const json& j, const std::string& where) const {
+    if (!j.is_array() || j.size() != N)
+      fail(where, "expected an array of " + std::to_string(N) + " numbers");
+    glm::vec<N, float> v;
+    for (int i = 0; i < N; ++i) v[i] = number(j[i], where + "[" + std::to_string(i) + "]");
+    return v;
+  }
+
+  /// An RGB triple, or one number for grey; every channel must be in [lo, hi].
+  glm::vec3 colour(const json& j, const std::string& where, float lo = 0.0f,
+                   float hi = std::numeric_limits<float>::infinity()) const {
+    if (!j.is_number() && !j.is_array())
+      fail(where, "expected a number or an array of 3 numbers, got " + std::string(j.type_name()));
+    const glm::vec3 c = j.is_number() ? glm::vec3(number(j, where)) : vec<3>(j, where);
+    for (int i = 0; i < 3; ++i)
+      if (!(c[i] >= lo && c[i] <= hi))
+        fail(where, "channel " + std::to_string(i) + " = " + std::to_string(c[i]) +
+                        " is outside [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+    return c;
+  }
+
+  /// A number, or a vec3 (for scale and size).
+  glm::vec3 numberOrVec3(const json& j, const std::string& where) const {
+    return j.is_number() ? glm::vec3(number(j, where)) : vec<3>(j, where);
+  }
+
+  const json& required(const json& obj, const std::string& key, const std::string& where) const {
+    const auto it = obj.find(key);
+    if (it == obj.end()) fail(where, "missing required key \"" + key + "\"");
+    return *it;
+  }
+
+ private:
+  std::string file_;
+};
+
+const json* find(const json& obj, const char* key) {
+  const auto it = obj.find(key);
+  return it == obj.end() ? nullptr : &*it;
+}
+
+json parseFile(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw InputError(file.string(), "cannot open file");
+  try {
+    return json::parse(in, nullptr, true, /*ignore_comments=*/false);
+  } catch (const json::parse_error& e) {
+    // nlohmann's message carries "line L, column C" when it knows them.
+    throw InputError(file.string(), std::string("malformed JSON: ") + e.what());
+  } catch (const json::exception& e) {  // e.g. out_of_range.406, a number overflowing a double
+    throw InputError(file.string(), std::string("bad JSON: ") + e.what());
+  }
+}
+
+Camera readCamera(const Reader& r, const json& j) {
+  const std::string w = "camera";
+  r.keys(j, w, {"position", "look_at", "up", "fov_y", "width", "height"});
+  Camera c;
+  c.position = r.vec<3>(r.required(j, "position", w), w + ".position");
+  c.lookAt = r.vec<3>(r.required(j, "look_at", w), w + ".look_at");
+  if (const json* up = find(j, "up")) c.up = r.vec<3>(*up, w + ".up");
+  c.fovY = r.number(r.required(j, "fov_y", w), w + ".fov_y");
+  if (!(c.fovY > 0.0f && c.fovY < 180.0f))
+    r.fail(w + ".fov_y", "must be in (0, 180) degrees, got " + std::to_string(c.fovY));
+  for (auto [key, out] : {std::pair{"width", &c.width}, std::pair{"height", &c.height}}) {
+    const json* v = find(j, key);
+    if (!v) continue;
+    *out = r.integer(*v, w + "." + key);
+    if (*out <= 0 || *out > 65536)
+      r.fail(w + "." + key, "must be in [1, 65536], got " + std::to_string(*out));
+  }
+  const glm::vec3 forward = c.lookAt - c.position;
+  if (!(glm::length(forward) > 0.0f)) r.fail(w + ".look_at", "equals camera.position");
+  if (!(glm::length(glm::cross(forward, c.up)) > 0.0f))
+    r.fail(w + ".up", "is zero or parallel to the viewing direction");
+  return c;
+}
+
+Light readLight(const Reader& r, const json& j, const std::string& w) {
+  r.keys(j, w, {"type", "position", "direction", "intensity", "falloff"});
+  Light l;
+  const std::string type = r.string(r.required(j, "type", w), w + ".type");
+  if (type == "point") {
+    l.type = Light::Type::Point;
+    l.position = r.vec<3>(r.required(j, "position", w), w + ".position");
+    if (find(j, "direction")) r.fail(w + ".direction", "a point light has no direction");
+  } else if (type == "directional") {
+    l.type = Light::Type::Directional;
+    l.direction = r.vec<3>(r.required(j, "direction", w), w + ".direction");
+    if (!(glm::length(l.direction) > 0.0f)) r.fail(w + ".direction", "must not be zero");
+    l.direction = glm::normalize(l.direction);
+    if (find(j, "position")) r.fail(w + ".position", "a directional light has no position");
+  } else {
+    r.fail(w + ".type", "unknown light type \"" + type + "\" (point, directional)");
+  }
+  l.intensity = r.colour(r.required(j, "intensity", w), w + ".intensity");
+  if (const json* f = find(j, "falloff")) {
+    const std::string falloff = r.string(*f, w + ".falloff");
+    if (falloff == "inverse_square" && l.type == Light::Type::Point)
+      l.inverseSquare = true;
+    else if (falloff != "none")
+      r.fail(w + ".falloff",
+             "must be \"none\" or (point lights) \"inverse_square\", got \"" + falloff + "\"");
+  }
+  return l;
+}
+
+Material readMaterial(const Reader& r, Scene& scene, const json& j, const std::string& w,
+                      const fs::path& folder) {
+  r.keys(j, w, {"ka", "kd", "ks", "shininess", "kr", "kt", "ior", "diffuse_texture"});
+  Material m;
+  if (const json* v = find(j, "ka")) m.ka = r.colour(*v, w + ".ka");
+  if (const json* v = find(j, "kd")) m.kd = r.colour(*v, w + ".kd");
+  if (const json* v = find(j, "ks")) m.ks = r.colour(*v, w + ".ks");
+  if (const json* v = find(j, "kr")) m.kr = r.colour(*v, w + ".kr", 0.0f, 1.0f);
+  if (const json* v = find(j, "kt")) m.kt = r.colour(*v, w + ".kt", 0.0f, 1.0f);
+  if (const json* v = find(j, "shininess")) {
+    m.shininess = r.number(*v, w + ".shininess");
+    if (m.shininess < 0.0f) r.fail(w + ".shininess", "must not be negative");
+  }
+  if (const json* v = find(j, "ior")) {
+    m.ior = r.number(*v, w + ".ior");
+    if (!(m.ior > 0.0f)) r.fail(w + ".ior", "must be positive");
+  }
+  if (const json* v = find(j, "diffuse_texture")) {
+    const std::string path = r.string(*v, w + ".diffuse_texture");
+    try {
+      m.diffuseTexture = addTextureFile(scene, folder / path);
+    } catch (const InputError& e) {
+      r.fail(w + ".diffuse_texture", e.what());
+    }
+  }
+  return m;
+}
+
+void readMaterials(const Reader& r, Scene& scene, const json& j, const fs::path& folder,
+                   std::map<std::string, int>& names) {
+  if (!j.is_object()) r.fail("materials", "expected an object of named materials");
+  names["default"] = 0;
+  for (const auto& [name, value] : j.items()) {
+    Material m = readMaterial(r, scene, value, "materials." + name, folder);
+    m.name = name;
+    if (name == "default") {
+      scene.materials[0] = m;
+    } else {
+      names[name] = int(scene.materials.size());
+      scene.materials.push_back(std::move(m));
+    }
+  }
+}
+
+glm::mat4 readRotation(const Reader& r, const json& j, const std::string& w) {
+  r.keys(j, w, {"axis", "angle", "euler"});
+  if (const json* e = find(j, "euler")) {
+    if (find(j, "axis") || find(j, "angle")) r.fail(w, "give either euler or axis + angle");
+    // Degrees about X, then Y, then Z (each about the fixed world axes).
+    const glm::vec3 deg = r.vec<3>(*e, w + ".euler");
+    glm::mat4 m(1.0f);
+    m = glm::rotate(m, glm::radians(deg.z), glm::vec3(0, 0, 1));
+    m = glm::rotate(m, glm::radians(deg.y), glm::vec3(0, 1, 0));
+    return glm::rotate(m, glm::radians(deg.x), glm::vec3(1, 0, 0));
+  }
+  const glm::vec3 axis = r.vec<3>(r.required(j, "axis", w), w + ".axis");
+  const float angle = r.number(r.required(j, "angle", w), w + ".angle");
+  if (!(glm::length(axis) > 0.0f)) r.fail(w + ".axis", "must not be zero");
+  return glm::rotate(glm::mat4(1.0f), glm::radians(angle), glm::normalize(axis));
+}
+
+/// translate · rotate · scale (scale applied first), or a row-major 4x4 "matrix".
+glm::mat4 readTransform(const Reader& r, const json& j, const std::string& w) {
+  r.keys(j, w, {"translate", "rotate", "scale", "matrix"});
+  if (const json* m = find(j, "matrix")) {
+    if (j.size() != 1) r.fail(w, "\"matrix\" cannot be combined with translate/rotate/scale");
+    if (!m->is_array() || m->size() != 4) r.fail(w + ".matrix", "expected 4 rows of 4 numbers");
+    glm::mat4 out;
+    for (int row = 0; row < 4; ++row) {
+      const glm::vec4 v = r.vec<4>((*m)[row], w + ".matrix[" + std::to_string(row) + "]");
+      for (int col = 0; col < 4; ++col) out[col][row] = v[col];
+    }
+    if (glm::vec4(out[0][3], out[1][3], out[2][3], out[3][3]) != glm::vec4(0, 0, 0, 1))
+      r.fail(w + ".matrix", "last row must be [0, 0, 0, 1] (affine transforms only)");
+    return out;
+  }
+  glm::mat4 out(1.0f);
+  if (const json* t = find(j, "translate"))
+    out = glm::translate(out, r.vec<3>(*t, w + ".translate"));
+  if (const json* rot = find(j, "rotate")) out = out * readRotation(r, *rot, w + ".rotate");
+  if (const json* s = find(j, "scale")) {
+    const glm::vec3 scale = r.numberOrVec3(*s, w + ".scale");
+    if (scale.x == 0.0f || scale.y == 0.0f || scale.z == 0.0f)
+      r.fail(w + ".scale", "must not be zero");
+    out = glm::scale(out, scale);
+  }
+  return out;
+}
+
+glm::mat4 readCheckedTransform(const Reader& r, const json& j, const std::string& w) {
+  const glm::mat4 m = readTransform(r, j, w);
+  const float det = glm::determinant(glm::mat3(m));
+  if (!(std::fabs(det) > 0.0f) || !std::isfinite(det)) r.fail(w, "transform is singular");
+  return m;
+}
+
+Mesh readShape(const Reader& r, const json& j, const std::string& w) {
+  const std::string shape = r.string(j["shape"], w + ".shape");
+  const auto positive = [&](float v, const std::string& key) {
+    if (!(v > 0.0f)) r.fail(w + "." + key, "must be positive");
+    return v;
+  };
+  if (shape == "sphere") {
+    r.keys(j, w, {"shape", "name", "material", "transform", "radius", "segments"});
+    const json* rad = find(j, "radius");
+    const float radius = rad ? positive(r.number(*rad, w + ".radius"), "radius") : 1.0f;
+    int segments = 32;
+    if (const json* s = find(j, "segments")) segments = r.integer(*s, w + ".segments");
+    if (segments < 3 || segments > 4096) r.fail(w + ".segments", "must be in [3, 4096]");
+    return makeSphere(radius, segments);
+  }
+  if (shape == "box") {
+    r.keys(j, w, {"shape", "name", "material", "transform", "size"});
+    const json* s = find(j, "size");
+    const glm::vec3 size = s ? r.numberOrVec3(*s, w + ".size") : glm::vec3(1.0f);
+    for (int i = 0; i < 3; ++i) positive(size[i], "size");
+    return makeBox(size);
+  }
+  if (shape == "plane") {
+    r.keys(j, w, {"shape", "name", "material", "transform", "size"});
+    const json* s = find(j, "size");
+    const glm::vec2 size = !s               ? glm::vec2(1.0f)
+                           : s->is_number() ? glm::vec2(r.number(*s, w + ".size"))
+                                            : r.vec<2>(*s, w + ".size");
+    positive(size.x, "size");
+    positive(size.y, "size");
+    return makePlane(size);
+  }
+  r.fail(w + ".shape", "unknown shape \"" + shape + "\" (sphere, box, plane)");
+}
+
+void readObject(const Reader& r, Scene& scene, const json& j, const std::string& w,
+                const std::map<std::string, int>& materials, const fs::path& folder,
+                const LoadOptions& options) {
+  if (!j.is_object()) r.fail(w, "expected an object, got " + std::string(j.type_name()));
+  const bool isMesh = j.contains("mesh"), isShape = j.contains("shape");
+  if (isMesh == isShape) r.fail(w, "needs exactly one of \"mesh\" or \"shape\"");
+  MeshImport import;
+  import.load = options;
+  if (const json* t = find(j, "transform"))
+    import.transform = readCheckedTransform(r, *t, w + ".transform");
+  if (const json* m = find(j, "material")) {
+    const std::string name = r.string(*m, w + ".material");
+    const auto it = materials.find(name);
+    if (it == materials.end()) r.fail(w + ".material", "unknown material \"" + name + "\"");
+    import.materialOverride = it->second;
+  }
+  std::string name;
+  if (const json* n = find(j, "name")) name = r.string(*n, w + ".name");
+  if (isMesh) {
+    r.keys(j, w, {"mesh", "name", "material", "transform"});
+    const std::string path = r.string(j["mesh"], w + ".mesh");
+    try {
+      appendMeshFile(scene, folder / path, import);
+    } catch (const InputError& e) {
+      r.fail(w + ".mesh", e.what());
+    }
+    return;
+  }
+  Mesh mesh = readShape(r, j, w);
+  if (!name.empty()) mesh.name = name;
+  mesh.material = std::max(0, import.materialOverride);
+  transformMesh(mesh, import.transform, r.file());
+  finishMesh(mesh, options, scene.loadStats, r.file());
+  scene.meshes.push_back(std::move(mesh));
+}
+
+}  // namespace
+
+Scene loadJsonScene(const fs::path& file, const LoadOptions& options) {
+  const json root = parseFile(file);
+  const Reader r(file.string());
+  r.keys(root, "scene", {"camera", "ambient", "background", "lights", "materials", "objects"});
+  const fs::path folder = file.parent_path();
+  Scene scene;
+  scene.source = file;
+  scene.camera = readCamera(r, r.required(root, "camera", "scene"));
+  if (const json* a = find(root, "ambient")) scene.ambient = r.colour(*a, "ambient");
+  if (const json* b = find(root, "background")) scene.background = r.colour(*b, "background");
+  if (const json* lights = find(root, "lights")) {
+    if (!lights->is_array()) r.fail("lights", "expected an array");
+    for (std::size_t i = 0; i < lights->size(); ++i)
+      scene.lights.push_back(readLight(r, (*lights)[i], "lights[" + std::to_string(i) + "]"));
+  }
+  std::map<std::string, int> materials{{"default", 0}};
+  if (const json* m = find(root, "materials")) readMaterials(r, scene, *m, folder, materials);
+  const json& objects = r.required(root, "objects", "scene");
+  if (!objects.is_array()) r.fail("objects", "expected an array");
+  for (std::size_t i = 0; i < objects.size(); ++i)
+    readObject(r, scene, objects[i], "objects[" + std::to_string(i) + "]", materials, folder,
+               options);
+  return scene;
+}
+
+}  // namespace kdtrace

@@ -1,0 +1,41 @@
+#include "kdtrace/scene_loader.h"
+
+#include <algorithm>
+#include <cctype>
+
+#include "kdtrace/error.h"
+#include "mesh_file.h"
+#include "obj_loader.h"
+#include "scene_json.h"
+
+namespace kdtrace {
+
+namespace fs = std::filesystem;
+
+std::string lowerExtension(const fs::path& file) {
+  std::string ext = file.extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return char(std::tolower(c)); });
+  return ext;
+}
+
+void appendMeshFile(Scene& scene, const fs::path& file, const MeshImport& import) {
+  const std::string ext = lowerExtension(file);
+  if (ext == ".obj") return appendObj(scene, file, import);
+  throw InputError(file.string(), "unsupported mesh format \"" + ext + "\" (expected .obj)");
+}
+
+Scene loadScene(const fs::path& path, const LoadOptions& options) {
+  if (!fs::is_regular_file(path)) throw InputError(path.string(), "no such file");
+  const std::string ext = lowerExtension(path);
+  if (ext == ".json") return loadJsonScene(path, options);
+  if (ext == ".obj") return loadObjScene(path, options);
+  throw InputError(path.string(),
+                   "unsupported scene format \"" + ext + "\" (expected .json or .obj)");
+}
+
+fs::path defaultScenePath() {
+  return fs::path(KDTRACE_SCENES_DIR) / "default.json";
+}
+
+}  // namespace kdtrace
