@@ -1,4 +1,5 @@
 #include <cstdio>
+#include <filesystem>
 #include <string>
 
 #include "commands.h"
@@ -34,7 +35,8 @@ void printScene(const Scene& s) {
 }
 
 int runInfo(const InfoArgs& args) {
-  const Scene scene = loadScene(args.scene.empty() ? defaultScenePath() : args.scene);
+  const Scene scene =
+      loadScene(args.scene.empty() ? defaultScenePath() : std::filesystem::path(args.scene));
   printScene(scene);
   const SceneGeometry geometry(scene, args.accel.options(0));
   std::printf("accelerator: %s\n", geometry.accelerator().name().c_str());

@@ -52,7 +52,8 @@ void printSummary(const Scene& scene, const SceneGeometry& geometry, const Rende
 int runRender(const RenderArgs& args) {
   const std::filesystem::path out = args.output;
   checkOutputPath(out);
-  const std::filesystem::path scenePath = args.scene.empty() ? defaultScenePath() : args.scene;
+  const std::filesystem::path scenePath =
+      args.scene.empty() ? defaultScenePath() : std::filesystem::path(args.scene);
   const Scene scene = loadScene(scenePath);
   const SceneGeometry geometry(scene, args.accel.options(args.settings.threads));
 
