@@ -1,0 +1,90 @@
+// GLSL of the OpenGL preview: the tracer's local Whitted/Phong term (engine/src/whitted.cpp)
+// evaluated per fragment, without shadows, reflection or refraction, and encoded to 8-bit sRGB
+// exactly as kdtrace::linearToSrgb8 rounds.
+#pragma once
+
+namespace kdtrace::ui {
+
+inline constexpr int kMaxGlLights = 16;
+
+inline constexpr const char* kPhongVertexShader = R"(#version 330 core
+layout(location = 0) in vec3 aPosition;
+layout(location = 1) in vec3 aNormal;
+layout(location = 2) in vec2 aUv;
+uniform mat4 uViewProjection;
+out vec3 vPosition;
+out vec3 vNormal;
+out vec2 vUv;
+void main() {
+  vPosition = aPosition;  // meshes are in world space
+  vNormal = aNormal;
+  vUv = aUv;
+  gl_Position = uViewProjection * vec4(aPosition, 1.0);
+}
+)";
+
+inline constexpr const char* kPhongFragmentShader = R"(#version 330 core
+in vec3 vPosition;
+in vec3 vNormal;
+in vec2 vUv;
+out vec4 fragColour;
+
+const int kMaxLights = 16;
+uniform int uLightCount;
+uniform int uLightType[kMaxLights];  // 0 point, 1 directional
+uniform vec3 uLightPosition[kMaxLights];
+uniform vec3 uLightDirection[kMaxLights];
+uniform vec3 uLightIntensity[kMaxLights];
+uniform int uLightInverseSquare[kMaxLights];
+uniform vec3 uEye;
+uniform vec3 uAmbient;
+uniform vec3 uKa, uKd, uKs;
+uniform float uShininess;
+uniform int uHasTexture;
+uniform sampler2D uTexture;
+
+// kdtrace::linearToSrgb8, then back to [0,1] so that the UNORM8 store keeps the same byte.
+float srgb8(float c) {
+  if (!(c > 0.0)) return 0.0;
+  if (c >= 1.0) return 1.0;
+  float s = c <= 0.0031308 ? 12.92 * c : 1.055 * pow(c, 1.0 / 2.4) - 0.055;
+  return floor(s * 255.0 + 0.5) / 255.0;
+}
+
+void main() {
+  vec3 dir = normalize(vPosition - uEye);
+  vec3 shading = normalize(vNormal);
+  vec3 n = dot(shading, dir) > 0.0 ? -shading : shading;
+  // Only the side of the true surface matters below, so the sign of this normal does not.
+  vec3 geometric = cross(dFdx(vPosition), dFdy(vPosition));
+  vec3 toViewer = -dir;
+  float viewerSide = dot(geometric, toViewer);
+
+  // The tracer's texel centres put v = 1 at row 0, the first row uploaded (t = 0).
+  vec3 tex = uHasTexture != 0 ? texture(uTexture, vec2(vUv.x, 1.0 - vUv.y)).rgb : vec3(1.0);
+  vec3 kd = uKd * tex;
+  vec3 colour = uAmbient * uKa * tex;
+  for (int i = 0; i < uLightCount; ++i) {
+    vec3 toLight;
+    vec3 intensity = uLightIntensity[i];
+    if (uLightType[i] == 0) {
+      toLight = uLightPosition[i] - vPosition;
+      float d2 = dot(toLight, toLight);
+      if (!(d2 > 0.0)) continue;
+      if (uLightInverseSquare[i] != 0) intensity /= d2;
+    } else {
+      toLight = -uLightDirection[i];
+    }
+    vec3 l = normalize(toLight);
+    float cosTheta = dot(n, l);
+    if (!(cosTheta > 0.0) || dot(geometric, l) * viewerSide <= 0.0) continue;
+    vec3 r = reflect(-l, n);
+    float rv = max(0.0, dot(r, toViewer));
+    float spec = uShininess == 0.0 ? 1.0 : pow(rv, uShininess);
+    colour += intensity * (kd * cosTheta + uKs * spec);
+  }
+  fragColour = vec4(srgb8(colour.r), srgb8(colour.g), srgb8(colour.b), 1.0);
+}
+)";
+
+}  // namespace kdtrace::ui

@@ -1,0 +1,174 @@
+#include "gl/scene_renderer.h"
+
+#include <algorithm>
+#include <cstddef>
+#include <cstdio>
+
+#include <glm/gtc/type_ptr.hpp>
+
+#include "gl/phong_shader.h"
+#include "kdtrace/image_io.h"
+#include "view_projection.h"
+
+namespace kdtrace::ui {
+namespace {
+
+struct Vertex {
+  glm::vec3 position;
+  glm::vec3 normal;
+  glm::vec2 uv;
+};
+
+/// Interleaved vertices and indices. A mesh without normals is split into separate triangles with
+/// their face normal, which is what the tracer shades such a mesh with.
+void flatten(const Mesh& mesh, std::vector<Vertex>& vertices, std::vector<GLuint>& indices) {
+  auto uv = [&](std::size_t i) { return mesh.uvs.empty() ? glm::vec2(0.0f) : mesh.uvs[i]; };
+  if (!mesh.normals.empty()) {
+    for (std::size_t i = 0; i < mesh.positions.size(); ++i)
+      vertices.push_back({mesh.positions[i], mesh.normals[i], uv(i)});
+    for (const glm::uvec3& t : mesh.triangles) indices.insert(indices.end(), {t.x, t.y, t.z});
+    return;
+  }
+  for (const glm::uvec3& t : mesh.triangles) {
+    const glm::vec3 n = glm::normalize(glm::cross(mesh.positions[t.y] - mesh.positions[t.x],
+                                                  mesh.positions[t.z] - mesh.positions[t.x]));
+    for (unsigned v : {t.x, t.y, t.z}) {
+      indices.push_back(GLuint(vertices.size()));
+      vertices.push_back({mesh.positions[v], n, uv(v)});
+    }
+  }
+}
+
+GLint glWrap(Texture::Wrap wrap) {
+  switch (wrap) {
+    case Texture::Wrap::ClampToEdge:
+      return GL_CLAMP_TO_EDGE;
+    case Texture::Wrap::MirroredRepeat:
+      return GL_MIRRORED_REPEAT;
+    case Texture::Wrap::Repeat:
+      break;
+  }
+  return GL_REPEAT;
+}
+
+GLuint uploadTexture(const Texture& t) {
+  GLuint id = 0;
+  glGenTextures(1, &id);
+  glBindTexture(GL_TEXTURE_2D, id);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+  // Linear float texels and plain bilinear filtering without mipmaps: the tracer's
+  // sampleBilinear, with the same wrap modes.
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB32F, t.width, t.height, 0, GL_RGB, GL_FLOAT,
+               t.texels.data());
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, glWrap(t.wrapS));
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, glWrap(t.wrapT));
+  return id;
+}
+
+}  // namespace
+
+SceneRenderer::SceneRenderer(const Scene& scene)
+    : program_(kPhongVertexShader, kPhongFragmentShader) {
+  for (const Mesh& mesh : scene.meshes) {
+    std::vector<Vertex> vertices;
+    std::vector<GLuint> indices;
+    flatten(mesh, vertices, indices);
+    GpuMesh g;
+    g.material = mesh.material;
+    g.indices = GLsizei(indices.size());
+    glGenVertexArrays(1, &g.vao);
+    glBindVertexArray(g.vao);
+    glGenBuffers(1, &g.vbo);
+    glBindBuffer(GL_ARRAY_BUFFER, g.vbo);
+    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(vertices.size() * sizeof(Vertex)), vertices.data(),
+                 GL_STATIC_DRAW);
+    glGenBuffers(1, &g.ebo);
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, g.ebo);
+    glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(indices.size() * sizeof(GLuint)),
+                 indices.data(), GL_STATIC_DRAW);
+    const auto attribute = [](GLuint loc, GLint size, std::size_t offset) {
+      glEnableVertexAttribArray(loc);
+      glVertexAttribPointer(loc, size, GL_FLOAT, GL_FALSE, sizeof(Vertex),
+                            reinterpret_cast<const void*>(offset));
+    };
+    attribute(0, 3, offsetof(Vertex, position));
+    attribute(1, 3, offsetof(Vertex, normal));
+    attribute(2, 2, offsetof(Vertex, uv));
+    meshes_.push_back(g);
+  }
+  glBindVertexArray(0);
+  for (const Texture& t : scene.textures) textures_.push_back(uploadTexture(t));
+}
+
+SceneRenderer::~SceneRenderer() {
+  for (const GpuMesh& g : meshes_) {
+    glDeleteBuffers(1, &g.vbo);
+    glDeleteBuffers(1, &g.ebo);
+    glDeleteVertexArrays(1, &g.vao);
+  }
+  if (!textures_.empty()) glDeleteTextures(GLsizei(textures_.size()), textures_.data());
+}
+
+void SceneRenderer::setLights(const ShadingParams& params) const {
+  const int count = std::min(int(params.lights.size()), kMaxGlLights);
+  glUniform1i(program_.uniform("uLightCount"), count);
+  const auto at = [this](const char* name, int i) {
+    char element[64];
+    std::snprintf(element, sizeof element, "%s[%d]", name, i);
+    return program_.uniform(element);
+  };
+  for (int i = 0; i < count; ++i) {
+    const Light& l = params.lights[std::size_t(i)];
+    glUniform1i(at("uLightType", i), l.type == Light::Type::Point ? 0 : 1);
+    glUniform3fv(at("uLightPosition", i), 1, glm::value_ptr(l.position));
+    glUniform3fv(at("uLightDirection", i), 1, glm::value_ptr(l.direction));
+    glUniform3fv(at("uLightIntensity", i), 1, glm::value_ptr(l.intensity));
+    glUniform1i(at("uLightInverseSquare", i), l.inverseSquare ? 1 : 0);
+  }
+}
+
+void SceneRenderer::setMaterial(const Material& m) const {
+  glUniform3fv(program_.uniform("uKa"), 1, glm::value_ptr(m.ka));
+  glUniform3fv(program_.uniform("uKd"), 1, glm::value_ptr(m.kd));
+  glUniform3fv(program_.uniform("uKs"), 1, glm::value_ptr(m.ks));
+  glUniform1f(program_.uniform("uShininess"), m.shininess);
+  const bool textured = m.diffuseTexture >= 0 && std::size_t(m.diffuseTexture) < textures_.size();
+  glUniform1i(program_.uniform("uHasTexture"), textured ? 1 : 0);
+  glActiveTexture(GL_TEXTURE0);
+  glBindTexture(GL_TEXTURE_2D, textured ? textures_[std::size_t(m.diffuseTexture)] : 0);
+}
+
+void SceneRenderer::draw(const Scene& scene, const ShadingParams& params,
+                         const Camera& camera) const {
+  glViewport(0, 0, camera.width, camera.height);
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LESS);
+  glDisable(GL_CULL_FACE);  // the tracer sees both sides of every triangle
+  glDisable(GL_BLEND);
+  // The clear stores exactly these bytes: k / 255 converts back to k.
+  glClearColor(float(linearToSrgb8(params.background.r)) / 255.0f,
+               float(linearToSrgb8(params.background.g)) / 255.0f,
+               float(linearToSrgb8(params.background.b)) / 255.0f, 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  const glm::mat4 viewProjection =
+      projectionMatrix(camera, depthRangeFor(scene, camera)) * viewMatrix(camera);
+  glUseProgram(program_.id());
+  glUniformMatrix4fv(program_.uniform("uViewProjection"), 1, GL_FALSE,
+                     glm::value_ptr(viewProjection));
+  glUniform3fv(program_.uniform("uEye"), 1, glm::value_ptr(camera.position));
+  glUniform3fv(program_.uniform("uAmbient"), 1, glm::value_ptr(params.ambient));
+  glUniform1i(program_.uniform("uTexture"), 0);
+  setLights(params);
+  for (const GpuMesh& g : meshes_) {
+    const std::size_t mi = std::size_t(std::clamp(g.material, 0, int(params.materials.size()) - 1));
+    setMaterial(params.materials[mi]);
+    glBindVertexArray(g.vao);
+    glDrawElements(GL_TRIANGLES, g.indices, GL_UNSIGNED_INT, nullptr);
+  }
+  glBindVertexArray(0);
+  glDisable(GL_DEPTH_TEST);
+}
+
+}  // namespace kdtrace::ui

@@ -1,0 +1,47 @@
+// The OpenGL preview of a scene: meshes and textures uploaded once, drawn each frame with the
+// current lights, materials and camera (which the panel may have edited).
+#pragma once
+
+#include <vector>
+
+#include <epoxy/gl.h>
+
+#include "gl/gl_program.h"
+#include "kdtrace/scene.h"
+
+namespace kdtrace::ui {
+
+/// The parts of a scene the panel edits; the meshes never change.
+struct ShadingParams {
+  glm::vec3 ambient{0.1f};
+  glm::vec3 background{0.0f};
+  std::vector<Light> lights;
+  std::vector<Material> materials;
+};
+
+class SceneRenderer {
+ public:
+  /// Uploads the meshes and textures of `scene` (a current GL context is needed).
+  explicit SceneRenderer(const Scene& scene);
+  ~SceneRenderer();
+  SceneRenderer(const SceneRenderer&) = delete;
+  SceneRenderer& operator=(const SceneRenderer&) = delete;
+
+  /// Draws into the bound framebuffer, whose size is the camera's width × height.
+  void draw(const Scene& scene, const ShadingParams& params, const Camera& camera) const;
+
+ private:
+  struct GpuMesh {
+    GLuint vao = 0, vbo = 0, ebo = 0;
+    GLsizei indices = 0;
+    int material = 0;
+  };
+  void setLights(const ShadingParams& params) const;
+  void setMaterial(const Material& m) const;
+
+  GlProgram program_;
+  std::vector<GpuMesh> meshes_;
+  std::vector<GLuint> textures_;
+};
+
+}  // namespace kdtrace::ui

@@ -1,0 +1,76 @@
+// The viewer's window and main loop (after Dear ImGui's example_glfw_opengl3: linear set-up, the
+// loop, tear-down in reverse). Input goes through GLFW callbacks chained with ImGui's, so that a
+// key pressed and released within one frame (as xdotool sends them) still counts.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "gl/panel.h"
+#include "gl/scene_renderer.h"
+#include "gl/view_compositor.h"
+#include "kdtrace/scene.h"
+#include "kdtrace/scene_geometry.h"
+#include "orbit_camera.h"
+#include "trace_job.h"
+#include "viewer_state.h"
+
+struct GLFWwindow;
+
+namespace kdtrace::ui {
+
+struct ViewerOptions {
+  std::string dumpPrefix = "kdtrace-view";  ///< key p writes <prefix>-<n>.png
+  std::string screenshotOnTraceDone;        ///< written whenever a trace completes
+  bool showPanel = true;
+  RenderSettings settings;
+};
+
+class ViewerApp {
+ public:
+  /// Needs a current GL context on `window`; installs its callbacks before ImGui chains them.
+  ViewerApp(GLFWwindow* window, Scene& scene, const SceneGeometry& geometry, ViewerOptions options);
+  ~ViewerApp();
+  void run();
+
+  // GLFW callbacks (public for the C trampolines).
+  void onKey(int key, int action);
+  void onMouseButton(int button, int action);
+  void onCursor(double x, double y);
+  void onScroll(double dy);
+
+ private:
+  void dispatch(ViewEvent event);
+  void startTrace();
+  void pollTrace();
+  void handleResize();
+  void drawFrame();
+  void dumpWindow(const std::string& path);
+  void saveShown();
+  void cameraMoved();
+  void applyPanel(const PanelRequests& requests);
+  void fillPanelModel();
+
+  GLFWwindow* window_;
+  Scene& scene_;  ///< what the tracer reads: updated from params_ only while no trace runs
+  const SceneGeometry& geometry_;
+  ViewerOptions options_;
+  ShadingParams params_;  ///< what the panel edits and the GL view draws
+  PanelModel panel_;
+  OrbitCamera orbit_;
+  ViewerStateMachine machine_;
+  SceneRenderer renderer_;
+  ViewCompositor compositor_;
+  std::unique_ptr<TraceJob> job_;
+  std::vector<ViewEvent> pending_;  ///< from callbacks, handled once per frame
+  bool quit_ = false;
+  bool dumpRequested_ = false;
+  bool screenshotDue_ = false;
+  int dumpCount_ = 0;
+  int dragButton_ = -1;
+  double lastX_ = 0.0, lastY_ = 0.0;
+  float splitPixels_ = 0.0f;
+};
+
+}  // namespace kdtrace::ui
