@@ -96,7 +96,10 @@ struct RawImage {
 };
 
 std::unique_ptr<OIIO::ImageInput> openInput(const std::filesystem::path& path) {
-  auto in = OIIO::ImageInput::open(path.string());
+  // Texture colour must not be premultiplied by its (dropped) alpha.
+  OIIO::ImageSpec config;
+  config.attribute("oiio:UnassociatedAlpha", 1);
+  auto in = OIIO::ImageInput::open(path.string(), &config);
   if (!in) throw InputError(path.string(), "cannot read image: " + OIIO::geterror());
   return in;
 }

@@ -1,0 +1,94 @@
+// Small scenes built in code for the renderer's analytic tests.
+#pragma once
+
+#include <string>
+#include <utility>
+
+#include <glm/glm.hpp>
+
+#include "kdtrace/render.h"
+#include "kdtrace/scene.h"
+
+namespace kdtrace::test {
+
+/// No lights, black background, ambient 0, one default material.
+inline Scene emptyScene() {
+  Scene scene;
+  scene.ambient = glm::vec3(0.0f);
+  scene.background = glm::vec3(0.0f);
+  return scene;
+}
+
+/// A material with every term zero, to be filled in by the test.
+inline Material blackMaterial() {
+  Material m;
+  m.ka = m.kd = m.ks = m.kr = m.kt = glm::vec3(0.0f);
+  return m;
+}
+
+inline int addMaterial(Scene& scene, const Material& m) {
+  scene.materials.push_back(m);
+  return int(scene.materials.size()) - 1;
+}
+
+/// Quad p0 p1 p2 p3 as two triangles; its normal is (p1 - p0) × (p2 - p0).
+inline void addQuad(Scene& scene, glm::vec3 p0, glm::vec3 p1, glm::vec3 p2, glm::vec3 p3,
+                    int material) {
+  Mesh mesh;
+  mesh.name = "quad" + std::to_string(scene.meshes.size());
+  mesh.positions = {p0, p1, p2, p3};
+  mesh.triangles = {{0, 1, 2}, {0, 2, 3}};
+  mesh.material = material;
+  scene.meshes.push_back(std::move(mesh));
+}
+
+/// Horizontal square of half-size h at height y, facing +y (or -y when `down`).
+inline void addHorizontalSquare(Scene& scene, float y, float h, int material, bool down = false,
+                                glm::vec2 centre = glm::vec2(0.0f)) {
+  const float x0 = centre.x - h, x1 = centre.x + h, z0 = centre.y - h, z1 = centre.y + h;
+  if (down)
+    addQuad(scene, {x0, y, z0}, {x1, y, z0}, {x1, y, z1}, {x0, y, z1}, material);
+  else
+    addQuad(scene, {x0, y, z0}, {x0, y, z1}, {x1, y, z1}, {x1, y, z0}, material);
+}
+
+/// Axis-aligned box with outward-facing triangles.
+inline void addBox(Scene& scene, glm::vec3 lo, glm::vec3 hi, int material) {
+  const glm::vec3 c[8] = {{lo.x, lo.y, lo.z}, {hi.x, lo.y, lo.z}, {hi.x, hi.y, lo.z},
+                          {lo.x, hi.y, lo.z}, {lo.x, lo.y, hi.z}, {hi.x, lo.y, hi.z},
+                          {hi.x, hi.y, hi.z}, {lo.x, hi.y, hi.z}};
+  Mesh mesh;
+  mesh.name = "box" + std::to_string(scene.meshes.size());
+  mesh.positions.assign(c, c + 8);
+  mesh.triangles = {{0, 2, 1}, {0, 3, 2}, {4, 5, 6}, {4, 6, 7}, {0, 1, 5}, {0, 5, 4},
+                    {3, 7, 6}, {3, 6, 2}, {0, 4, 7}, {0, 7, 3}, {1, 2, 6}, {1, 6, 5}};
+  mesh.material = material;
+  scene.meshes.push_back(std::move(mesh));
+}
+
+inline Light pointLight(glm::vec3 position, glm::vec3 intensity, bool inverseSquare = false) {
+  Light l;
+  l.type = Light::Type::Point;
+  l.position = position;
+  l.intensity = intensity;
+  l.inverseSquare = inverseSquare;
+  return l;
+}
+
+/// One sample per pixel at its centre: the closed-form tests look at exact pixel rays.
+inline RenderSettings exactSettings(int threads = 1) {
+  RenderSettings s;
+  s.spp = 1;
+  s.aa = AaPattern::Grid;
+  s.threads = threads;
+  s.tileSize = 8;
+  return s;
+}
+
+inline AcceleratorOptions bruteForce() {
+  AcceleratorOptions o;
+  o.kind = AcceleratorKind::BruteForce;
+  return o;
+}
+
+}  // namespace kdtrace::test
