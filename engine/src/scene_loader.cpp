@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 
+#include "gltf_loader.h"
 #include "kdtrace/error.h"
 #include "mesh_file.h"
 #include "obj_loader.h"
@@ -22,7 +23,9 @@ std::string lowerExtension(const fs::path& file) {
 void appendMeshFile(Scene& scene, const fs::path& file, const MeshImport& import) {
   const std::string ext = lowerExtension(file);
   if (ext == ".obj") return appendObj(scene, file, import);
-  throw InputError(file.string(), "unsupported mesh format \"" + ext + "\" (expected .obj)");
+  if (ext == ".gltf" || ext == ".glb") return appendGltf(scene, file, import);
+  throw InputError(file.string(),
+                   "unsupported mesh format \"" + ext + "\" (expected .obj, .gltf or .glb)");
 }
 
 Scene loadScene(const fs::path& path, const LoadOptions& options) {
@@ -30,8 +33,9 @@ Scene loadScene(const fs::path& path, const LoadOptions& options) {
   const std::string ext = lowerExtension(path);
   if (ext == ".json") return loadJsonScene(path, options);
   if (ext == ".obj") return loadObjScene(path, options);
-  throw InputError(path.string(),
-                   "unsupported scene format \"" + ext + "\" (expected .json or .obj)");
+  if (ext == ".gltf" || ext == ".glb") return loadGltfScene(path, options);
+  throw InputError(path.string(), "unsupported scene format \"" + ext +
+                                      "\" (expected .json, .obj, .gltf or .glb)");
 }
 
 fs::path defaultScenePath() {

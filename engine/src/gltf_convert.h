@@ -1,0 +1,34 @@
+// glTF's conventions turned into ours, without tinygltf: PBR metallic-roughness to Phong, and
+// decoded 8/16-bit sRGB pixels to a linear Texture.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "kdtrace/scene.h"
+
+namespace kdtrace {
+
+struct PbrMaterial {
+  glm::vec3 baseColor{1.0f};
+  float metallic = 1.0f, roughness = 1.0f;  ///< glTF's defaults
+  float transmission = 0.0f;                ///< KHR_materials_transmission
+  float ior = 1.5f;                         ///< KHR_materials_ior
+};
+
+/// A Phong stand-in for a PBR material: dielectrics keep their base colour as diffuse and a 4%
+/// grey specular, metals move the base colour into the specular (and mirror) term (the F0 blend of
+/// the glTF 2.0 specification, Appendix B). The Blinn-Phong exponent matching a GGX/Beckmann lobe
+/// of width α = roughness² is 2/α² − 2 (Walter et al., "Microfacet Models for Refraction through
+/// Rough Surfaces", EGSR 2007), clamped to [1, 4096]. Mirror weight fades with roughness, since a
+/// Whitted mirror is perfectly sharp.
+Material phongFromPbr(const PbrMaterial& pbr);
+
+/// sRGB-encoded 8- or 16-bit pixels (1-4 channels, row 0 at the top) to linear RGB; grey is spread
+/// to RGB and alpha ignored. Throws InputError naming `where` when the buffer does not match.
+Texture textureFromPixels(const std::vector<unsigned char>& pixels, int width, int height,
+                          int components, int bits, const std::string& where);
+
+}  // namespace kdtrace

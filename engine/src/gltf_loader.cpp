@@ -1,0 +1,542 @@
+#include "gltf_loader.h"
+
+#include <tiny_gltf.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <map>
+#include <regex>
+
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/gtc/quaternion.hpp>
+
+#include "gltf_convert.h"
+#include "kdtrace/error.h"
+#include "mesh_file.h"
+#include "scene_assembly.h"
+
+namespace kdtrace {
+namespace {
+
+namespace fs = std::filesystem;
+
+/// No buffer or image file may be larger than this (tinygltf 2.7 has no cap of its own).
+constexpr std::uintmax_t kMaxFileBytes = 512ull << 20;
+
+/// tinygltf 2.7 opens any URI it is given (`../../etc/hostname`, `/etc/passwd`), so every file it
+/// asks for passes through here: only plain relative paths that stay inside the glTF file's folder
+/// (symbolic links resolved) are served. The first refusal is kept, and the load fails with it even
+/// where tinygltf would only have warned (it does so for images).
+struct FsGuard {
+  fs::path root;  ///< absolute, lexically normal folder of the glTF file
+  std::string refusal;
+
+  bool allowed(const std::string& path) {
+    const std::string prefix = root.string() + "/";
+    if (path.compare(0, prefix.size(), prefix) != 0) return refuse(path, "is outside the folder");
+    const std::string rel = path.substr(prefix.size());
+    if (rel.empty() || rel[0] == '/' || rel[0] == '\\') return refuse(rel, "is an absolute path");
+    static const std::regex scheme("^[A-Za-z][A-Za-z0-9+.-]*:");
+    if (std::regex_search(rel, scheme)) return refuse(rel, "has a URI scheme (only data: is read)");
+    const fs::path normal = (root / rel).lexically_normal();
+    const fs::path up = normal.lexically_relative(root);
+    if (up.empty() || *up.begin() == "..") return refuse(rel, "escapes the glTF file's folder");
+    std::error_code ec;
+    const fs::path real = fs::weakly_canonical(normal, ec),
+                   realRoot = fs::weakly_canonical(root, ec);
+    const fs::path realUp = real.lexically_relative(realRoot);
+    if (ec || realUp.empty() || *realUp.begin() == "..")
+      return refuse(rel, "leads outside the glTF file's folder (symbolic link)");
+    return true;
+  }
+
+  bool refuse(const std::string& what, const std::string& why) {
+    if (refusal.empty()) refusal = "URI \"" + what + "\" " + why + ": refused";
+    return false;
+  }
+};
+
+bool fileExists(const std::string& path, void* user) {
+  FsGuard& guard = *static_cast<FsGuard*>(user);
+  return guard.allowed(path) && fs::is_regular_file(path);
+}
+
+std::string expandFilePath(const std::string& path, void*) {
+  return path;  // no `~` or environment expansion
+}
+
+bool readWholeFile(std::vector<unsigned char>* out, std::string* err, const std::string& path,
+                   void* user) {
+  FsGuard& guard = *static_cast<FsGuard*>(user);
+  if (!guard.allowed(path)) {
+    if (err) *err += guard.refusal + "\n";
+    return false;
+  }
+  std::error_code ec;
+  const std::uintmax_t size = fs::file_size(path, ec);
+  if (ec || size > kMaxFileBytes) {
+    guard.refuse(path, ec ? "cannot be read" : "is larger than 512 MiB");
+    if (err) *err += guard.refusal + "\n";
+    return false;
+  }
+  std::FILE* f = std::fopen(path.c_str(), "rb");
+  if (!f) return guard.refuse(path, "cannot be opened");
+  out->resize(size);
+  const bool ok = std::fread(out->data(), 1, size, f) == size;
+  std::fclose(f);
+  return ok || guard.refuse(path, "could not be read completely");
+}
+
+bool writeWholeFile(std::string* err, const std::string&, const std::vector<unsigned char>&,
+                    void*) {
+  if (err) *err += "writing is not allowed\n";
+  return false;
+}
+
+/// Nothing is decoded while the file loads: external images are read by readTexture from their
+/// files, and embedded ones (data URIs, bufferViews) keep their encoded bytes (marked by bits = 0)
+/// until a material uses them, since a PBR file's normal/occlusion/metal maps are never shown.
+bool keepEncodedImage(tinygltf::Image* image, const int, std::string*, std::string*, int, int,
+                      const unsigned char* bytes, int size, void*) {
+  if (!image->uri.empty()) return true;
+  image->image.assign(bytes, bytes + size);
+  image->width = image->height = image->component = image->bits = 0;
+  return true;
+}
+
+/// Decodes an embedded image kept by keepEncodedImage through tinygltf's own stb_image loader.
+tinygltf::Image decodeImage(const tinygltf::Image& encoded, int index, const std::string& where) {
+  tinygltf::Image image = encoded;
+  std::string err, warn;
+  const std::vector<unsigned char> bytes = encoded.image;
+  if (bytes.empty() || bytes.size() > std::size_t(std::numeric_limits<int>::max()) ||
+      !tinygltf::LoadImageData(&image, index, &err, &warn, 0, 0, bytes.data(), int(bytes.size()),
+                               nullptr))
+    throw InputError(where, "images[" + std::to_string(index) + "] cannot be decoded: " + err);
+  return image;
+}
+
+tinygltf::Model loadModel(const fs::path& file, bool binary) {
+  const fs::path absolute = fs::absolute(file).lexically_normal();
+  FsGuard guard{absolute.parent_path(), {}};
+  tinygltf::TinyGLTF loader;
+  loader.SetFsCallbacks({&fileExists, &expandFilePath, &readWholeFile, &writeWholeFile, &guard});
+  loader.SetImageLoader(&keepEncodedImage, nullptr);
+  tinygltf::Model model;
+  std::string err, warn;
+  const bool ok = binary ? loader.LoadBinaryFromFile(&model, &err, &warn, absolute.string())
+                         : loader.LoadASCIIFromFile(&model, &err, &warn, absolute.string());
+  if (!guard.refusal.empty()) throw InputError(file.string(), guard.refusal);
+  if (!ok) throw InputError(file.string(), "cannot load glTF: " + (err.empty() ? warn : err));
+  return model;
+}
+
+/// `%20`-style escapes in a relative URI.
+std::string decodeUri(const std::string& uri) {
+  std::string out;
+  for (std::size_t i = 0; i < uri.size(); ++i) {
+    if (uri[i] == '%' && i + 2 < uri.size() && std::isxdigit(uri[i + 1]) &&
+        std::isxdigit(uri[i + 2])) {
+      out += char(std::stoi(uri.substr(i + 1, 2), nullptr, 16));
+      i += 2;
+    } else {
+      out += uri[i];
+    }
+  }
+  return out;
+}
+
+Texture::Wrap toWrap(int mode) {
+  switch (mode) {
+    case TINYGLTF_TEXTURE_WRAP_CLAMP_TO_EDGE:
+      return Texture::Wrap::ClampToEdge;
+    case TINYGLTF_TEXTURE_WRAP_MIRRORED_REPEAT:
+      return Texture::Wrap::MirroredRepeat;
+    default:
+      return Texture::Wrap::Repeat;
+  }
+}
+
+glm::mat4 nodeMatrix(const tinygltf::Node& node) {
+  glm::mat4 m(1.0f);
+  if (node.matrix.size() == 16) {
+    for (int c = 0; c < 4; ++c)
+      for (int r = 0; r < 4; ++r) m[c][r] = float(node.matrix[std::size_t(c * 4 + r)]);
+    return m;
+  }
+  if (node.translation.size() == 3)
+    m = glm::translate(m, glm::vec3(node.translation[0], node.translation[1], node.translation[2]));
+  if (node.rotation.size() == 4)
+    m *=
+        glm::mat4_cast(glm::normalize(glm::quat(float(node.rotation[3]), float(node.rotation[0]),
+                                                float(node.rotation[1]), float(node.rotation[2]))));
+  if (node.scale.size() == 3)
+    m = glm::scale(m, glm::vec3(node.scale[0], node.scale[1], node.scale[2]));
+  return m;
+}
+
+/// A checked view of an accessor's elements: every offset it can produce lies inside its buffer.
+struct AccessorView {
+  const unsigned char* data = nullptr;
+  std::size_t stride = 0, count = 0;
+  int componentType = 0, components = 0;
+  bool normalized = false;
+
+  float component(std::size_t i, int c) const {
+    const unsigned char* p =
+        data + i * stride + std::size_t(c) * tinygltf::GetComponentSizeInBytes(componentType);
+    const auto get = [p](auto v) {
+      std::memcpy(&v, p, sizeof v);
+      return v;
+    };
+    switch (componentType) {
+      case TINYGLTF_COMPONENT_TYPE_FLOAT:
+        return get(float{});
+      case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE:
+        return get(std::uint8_t{}) / 255.0f;
+      case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT:
+        return get(std::uint16_t{}) / 65535.0f;
+      default:
+        return 0.0f;
+    }
+  }
+  std::uint32_t index(std::size_t i) const {
+    const unsigned char* p = data + i * stride;
+    std::uint32_t v = 0;
+    std::memcpy(&v, p, std::size_t(tinygltf::GetComponentSizeInBytes(componentType)));
+    return v;  // little-endian, as glTF is
+  }
+};
+
+/// Walks the default scene's node tree into `scene`.
+class Importer {
+ public:
+  Importer(Scene& scene, const fs::path& file, const tinygltf::Model& model,
+           const MeshImport& import, bool withCameraAndLights)
+      : scene_(scene),
+        file_(file),
+        where_(file.string()),
+        model_(model),
+        import_(import),
+        cameraAndLights_(withCameraAndLights),
+        visited_(model.nodes.size(), false) {}
+
+  /// Returns whether the file set the scene's camera.
+  bool run() {
+    std::vector<int> roots;
+    if (!model_.scenes.empty()) {
+      const int s = model_.defaultScene >= 0 ? model_.defaultScene : 0;
+      if (std::size_t(s) >= model_.scenes.size()) fail("defaultScene out of range");
+      roots = model_.scenes[std::size_t(s)].nodes;
+    } else {  // no scenes: every node without a parent is a root
+      std::vector<bool> child(model_.nodes.size(), false);
+      for (const tinygltf::Node& n : model_.nodes)
+        for (int c : n.children)
+          if (c >= 0 && std::size_t(c) < child.size()) child[std::size_t(c)] = true;
+      for (std::size_t i = 0; i < child.size(); ++i)
+        if (!child[i]) roots.push_back(int(i));
+    }
+    for (int r : roots) visit(r, import_.transform);
+    return cameraFound_;
+  }
+
+ private:
+  [[noreturn]] void fail(const std::string& what) const { throw InputError(where_, what); }
+
+  void visit(int index, const glm::mat4& parent) {
+    if (index < 0 || std::size_t(index) >= model_.nodes.size())
+      fail("node index " + std::to_string(index) + " out of range");
+    if (visited_[std::size_t(index)])
+      fail("node " + std::to_string(index) + " has two parents or is in a cycle");
+    visited_[std::size_t(index)] = true;
+    const tinygltf::Node& node = model_.nodes[std::size_t(index)];
+    const glm::mat4 world = parent * nodeMatrix(node);
+    if (node.mesh >= 0) addMesh(node.mesh, world);
+    if (cameraAndLights_ && node.camera >= 0 && !cameraFound_) addCamera(node.camera, world);
+    if (cameraAndLights_) addLight(node, world);
+    for (int c : node.children) visit(c, world);
+  }
+
+  void addMesh(int index, const glm::mat4& world) {
+    if (std::size_t(index) >= model_.meshes.size())
+      fail("mesh index " + std::to_string(index) + " out of range");
+    const tinygltf::Mesh& mesh = model_.meshes[std::size_t(index)];
+    for (std::size_t p = 0; p < mesh.primitives.size(); ++p) {
+      const std::string name = (mesh.name.empty() ? "mesh" + std::to_string(index) : mesh.name) +
+                               "/" + std::to_string(p);
+      addPrimitive(mesh.primitives[p], world, name);
+    }
+  }
+
+  AccessorView view(int index, const std::string& what, std::initializer_list<int> types,
+                    int tinygltfType) const {
+    if (index < 0 || std::size_t(index) >= model_.accessors.size())
+      fail(what + ": accessor " + std::to_string(index) + " out of range");
+    const tinygltf::Accessor& a = model_.accessors[std::size_t(index)];
+    const std::string w = what + " (accessor " + std::to_string(index) + ")";
+    if (a.sparse.isSparse) fail(w + ": sparse accessors are not supported");
+    if (std::find(types.begin(), types.end(), a.componentType) == types.end())
+      fail(w + ": unsupported component type " + std::to_string(a.componentType));
+    if (a.type != tinygltfType) fail(w + ": wrong element type " + std::to_string(a.type));
+    if (a.bufferView < 0 || std::size_t(a.bufferView) >= model_.bufferViews.size())
+      fail(w + ": bufferView " + std::to_string(a.bufferView) + " out of range");
+    const tinygltf::BufferView& bv = model_.bufferViews[std::size_t(a.bufferView)];
+    if (bv.buffer < 0 || std::size_t(bv.buffer) >= model_.buffers.size())
+      fail(w + ": buffer " + std::to_string(bv.buffer) + " out of range");
+    const std::vector<unsigned char>& data = model_.buffers[std::size_t(bv.buffer)].data;
+    if (bv.byteOffset > data.size() || bv.byteLength > data.size() - bv.byteOffset)
+      fail(w + ": bufferView runs past the end of its buffer");
+    AccessorView v;
+    v.componentType = a.componentType;
+    v.components = tinygltf::GetNumComponentsInType(std::uint32_t(a.type));
+    v.normalized = a.normalized;
+    const std::size_t elem =
+        std::size_t(v.components) * std::size_t(tinygltf::GetComponentSizeInBytes(a.componentType));
+    v.stride = bv.byteStride ? bv.byteStride : elem;
+    v.count = a.count;
+    if (v.stride < elem) fail(w + ": byteStride smaller than an element");
+    if (v.count > 0) {
+      const std::size_t room = bv.byteLength;
+      if (a.byteOffset > room || elem > room - a.byteOffset ||
+          (v.count - 1) > (room - a.byteOffset - elem) / v.stride)
+        fail(w + ": " + std::to_string(v.count) + " elements run past the end of the bufferView");
+    }
+    v.data = data.data() + bv.byteOffset + a.byteOffset;
+    return v;
+  }
+
+  int attribute(const tinygltf::Primitive& p, const char* name) const {
+    const auto it = p.attributes.find(name);
+    return it == p.attributes.end() ? -1 : it->second;
+  }
+
+  void addPrimitive(const tinygltf::Primitive& p, const glm::mat4& world, const std::string& name) {
+    const int mode = p.mode < 0 ? TINYGLTF_MODE_TRIANGLES : p.mode;
+    if (mode <= TINYGLTF_MODE_LINE_STRIP) return;  // points and lines have no surface
+    const std::string w = "mesh \"" + name + "\"";
+    const int pos = attribute(p, "POSITION");
+    if (pos < 0) fail(w + ": no POSITION attribute");
+    Mesh mesh;
+    mesh.name = name;
+    const AccessorView vp =
+        view(pos, w + " POSITION", {TINYGLTF_COMPONENT_TYPE_FLOAT}, TINYGLTF_TYPE_VEC3);
+    for (std::size_t i = 0; i < vp.count; ++i)
+      mesh.positions.push_back({vp.component(i, 0), vp.component(i, 1), vp.component(i, 2)});
+    if (const int n = attribute(p, "NORMAL"); n >= 0) {
+      const AccessorView vn =
+          view(n, w + " NORMAL", {TINYGLTF_COMPONENT_TYPE_FLOAT}, TINYGLTF_TYPE_VEC3);
+      if (vn.count != vp.count) fail(w + ": NORMAL count differs from POSITION count");
+      for (std::size_t i = 0; i < vn.count; ++i)
+        mesh.normals.push_back({vn.component(i, 0), vn.component(i, 1), vn.component(i, 2)});
+    }
+    if (const int t = attribute(p, "TEXCOORD_0"); t >= 0) {
+      const AccessorView vt =
+          view(t, w + " TEXCOORD_0",
+               {TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE,
+                TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT},
+               TINYGLTF_TYPE_VEC2);
+      if (vt.count != vp.count) fail(w + ": TEXCOORD_0 count differs from POSITION count");
+      // glTF puts v = 0 at the top row of the image; Texture puts v = 1 there.
+      for (std::size_t i = 0; i < vt.count; ++i)
+        mesh.uvs.push_back({vt.component(i, 0), 1.0f - vt.component(i, 1)});
+    }
+    mesh.triangles = triangles(p, mode, vp.count, w);
+    mesh.material = import_.materialOverride >= 0 ? import_.materialOverride : material(p.material);
+    transformMesh(mesh, world, where_);
+    finishMesh(mesh, import_.load, scene_.loadStats, where_);
+    scene_.meshes.push_back(std::move(mesh));
+  }
+
+  std::vector<glm::uvec3> triangles(const tinygltf::Primitive& p, int mode, std::size_t vertices,
+                                    const std::string& w) const {
+    std::vector<std::uint32_t> idx;
+    if (p.indices >= 0) {
+      const AccessorView vi =
+          view(p.indices, w + " indices",
+               {TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE, TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT,
+                TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT},
+               TINYGLTF_TYPE_SCALAR);
+      for (std::size_t i = 0; i < vi.count; ++i) idx.push_back(vi.index(i));
+    } else {
+      for (std::size_t i = 0; i < vertices; ++i) idx.push_back(std::uint32_t(i));
+    }
+    std::vector<glm::uvec3> tris;
+    if (mode == TINYGLTF_MODE_TRIANGLES) {
+      for (std::size_t i = 0; i + 2 < idx.size(); i += 3)
+        tris.push_back({idx[i], idx[i + 1], idx[i + 2]});
+    } else if (mode == TINYGLTF_MODE_TRIANGLE_STRIP) {
+      // Every other strip triangle is flipped so that all keep the first one's winding.
+      for (std::size_t i = 0; i + 2 < idx.size(); ++i)
+        tris.push_back(i % 2 ? glm::uvec3(idx[i + 1], idx[i], idx[i + 2])
+                             : glm::uvec3(idx[i], idx[i + 1], idx[i + 2]));
+    } else if (mode == TINYGLTF_MODE_TRIANGLE_FAN) {
+      for (std::size_t i = 1; i + 1 < idx.size(); ++i) tris.push_back({idx[0], idx[i], idx[i + 1]});
+    } else {
+      fail(w + ": unknown primitive mode " + std::to_string(mode));
+    }
+    return tris;  // indices are range-checked by validateMesh
+  }
+
+  int material(int index) {
+    if (index < 0) return 0;  // glTF's default material would be black metal: use ours
+    if (std::size_t(index) >= model_.materials.size())
+      fail("material index " + std::to_string(index) + " out of range");
+    materialMap_.resize(model_.materials.size(), -1);
+    int& slot = materialMap_[std::size_t(index)];
+    if (slot >= 0) return slot;
+    const tinygltf::Material& g = model_.materials[std::size_t(index)];
+    const std::string w = "materials[" + std::to_string(index) + "]";
+    PbrMaterial pbr;
+    const auto& f = g.pbrMetallicRoughness.baseColorFactor;
+    if (f.size() >= 3) pbr.baseColor = glm::vec3(f[0], f[1], f[2]);
+    pbr.metallic = float(g.pbrMetallicRoughness.metallicFactor);
+    pbr.roughness = float(g.pbrMetallicRoughness.roughnessFactor);
+    if (const auto t = g.extensions.find("KHR_materials_transmission"); t != g.extensions.end())
+      pbr.transmission = float(t->second.Get("transmissionFactor").GetNumberAsDouble());
+    if (const auto i = g.extensions.find("KHR_materials_ior"); i != g.extensions.end())
+      if (i->second.Has("ior")) pbr.ior = float(i->second.Get("ior").GetNumberAsDouble());
+    Material m = phongFromPbr(pbr);
+    m.name = g.name.empty() ? w : g.name;
+    applyExtras(m, g.extras, w + ".extras");
+    if (g.pbrMetallicRoughness.baseColorTexture.index >= 0)
+      m.diffuseTexture = texture(g.pbrMetallicRoughness.baseColorTexture.index);
+    slot = int(scene_.materials.size());
+    scene_.materials.push_back(std::move(m));
+    return slot;
+  }
+
+  /// Material `extras` written by hand override the PBR mapping (keys as in the JSON format).
+  void applyExtras(Material& m, const tinygltf::Value& extras, const std::string& w) const {
+    if (!extras.IsObject()) return;
+    const auto number = [&](const tinygltf::Value& v, const std::string& key) {
+      const float x = v.IsNumber() ? float(v.GetNumberAsDouble()) : NAN;
+      if (!std::isfinite(x)) fail(w + "." + key + ": expected a finite number");
+      return x;
+    };
+    const auto colour = [&](const std::string& key) {
+      const tinygltf::Value& v = extras.Get(key);
+      if (v.IsArray() && v.ArrayLen() == 3)
+        return glm::vec3(number(v.Get(0), key), number(v.Get(1), key), number(v.Get(2), key));
+      return glm::vec3(number(v, key));
+    };
+    for (const std::string& key : extras.Keys()) {
+      if (key == "ka") m.ka = colour(key);
+      if (key == "kd") m.kd = colour(key);
+      if (key == "ks") m.ks = colour(key);
+      if (key == "kr") m.kr = colour(key);
+      if (key == "kt") m.kt = colour(key);
+      if (key == "shininess") m.shininess = std::max(0.0f, number(extras.Get(key), key));
+      if (key == "ior" && !((m.ior = number(extras.Get(key), key)) > 0.0f))
+        fail(w + ".ior: must be positive");
+    }
+  }
+
+  int texture(int index) {
+    if (std::size_t(index) >= model_.textures.size())
+      fail("texture index " + std::to_string(index) + " out of range");
+    const tinygltf::Texture& t = model_.textures[std::size_t(index)];
+    Texture::Wrap s = Texture::Wrap::Repeat, u = Texture::Wrap::Repeat;
+    if (t.sampler >= 0 && std::size_t(t.sampler) < model_.samplers.size()) {
+      s = toWrap(model_.samplers[std::size_t(t.sampler)].wrapS);
+      u = toWrap(model_.samplers[std::size_t(t.sampler)].wrapT);
+    }
+    if (t.source < 0 || std::size_t(t.source) >= model_.images.size())
+      fail("textures[" + std::to_string(index) + "]: image index out of range");
+    const tinygltf::Image& image = model_.images[std::size_t(t.source)];
+    if (!image.uri.empty())
+      return addTextureFile(scene_, file_.parent_path() / decodeUri(image.uri), s, u);
+    const std::string name = where_ + "#images[" + std::to_string(t.source) + "]";
+    for (std::size_t i = 0; i < scene_.textures.size(); ++i)
+      if (scene_.textures[i].name == name && scene_.textures[i].wrapS == s &&
+          scene_.textures[i].wrapT == u)
+        return int(i);
+    const tinygltf::Image decoded = decodeImage(image, t.source, where_);
+    Texture tex = textureFromPixels(decoded.image, decoded.width, decoded.height, decoded.component,
+                                    decoded.bits, where_ + ": " + name);
+    tex.name = name;
+    tex.wrapS = s;
+    tex.wrapT = u;
+    scene_.textures.push_back(std::move(tex));
+    return int(scene_.textures.size()) - 1;
+  }
+
+  void addCamera(int index, const glm::mat4& world) {
+    if (std::size_t(index) >= model_.cameras.size())
+      fail("camera index " + std::to_string(index) + " out of range");
+    const tinygltf::Camera& c = model_.cameras[std::size_t(index)];
+    if (c.type != "perspective") return;  // orthographic: keep looking
+    Camera cam;
+    cam.fovY = float(glm::degrees(c.perspective.yfov));
+    if (!(cam.fovY > 0.0f && cam.fovY < 180.0f))
+      fail("cameras[" + std::to_string(index) + "]: yfov must be in (0, pi)");
+    if (c.perspective.aspectRatio > 0.0)
+      cam.height = std::clamp(int(std::lround(cam.width / c.perspective.aspectRatio)), 1, 65536);
+    // A glTF camera looks down its local -Z with +Y up.
+    const glm::mat3 r(world);
+    cam.position = glm::vec3(world[3]);
+    cam.lookAt = cam.position + glm::normalize(r * glm::vec3(0, 0, -1));
+    cam.up = glm::normalize(r * glm::vec3(0, 1, 0));
+    scene_.camera = cam;
+    cameraFound_ = true;
+  }
+
+  /// KHR_lights_punctual: point lights fall off with distance², spot lights become point lights
+  /// (no cone), directional lights shine down their node's -Z.
+  void addLight(const tinygltf::Node& node, const glm::mat4& world) {
+    const auto ext = node.extensions.find("KHR_lights_punctual");
+    if (ext == node.extensions.end() || !ext->second.Has("light")) return;
+    const int index = ext->second.Get("light").GetNumberAsInt();
+    if (index < 0 || std::size_t(index) >= model_.lights.size())
+      fail("KHR_lights_punctual light " + std::to_string(index) + " out of range");
+    const tinygltf::Light& g = model_.lights[std::size_t(index)];
+    Light l;
+    const glm::vec3 colour =
+        g.color.size() == 3 ? glm::vec3(g.color[0], g.color[1], g.color[2]) : glm::vec3(1.0f);
+    l.intensity = colour * float(g.intensity);
+    if (g.type == "directional") {
+      l.type = Light::Type::Directional;
+      l.direction = glm::normalize(glm::mat3(world) * glm::vec3(0, 0, -1));
+    } else {
+      l.type = Light::Type::Point;
+      l.position = glm::vec3(world[3]);
+      l.inverseSquare = true;
+    }
+    scene_.lights.push_back(l);
+  }
+
+  Scene& scene_;
+  fs::path file_;
+  std::string where_;
+  const tinygltf::Model& model_;
+  MeshImport import_;
+  bool cameraAndLights_;
+  bool cameraFound_ = false;
+  std::vector<bool> visited_;
+  std::vector<int> materialMap_;
+};
+
+bool importGltf(Scene& scene, const fs::path& file, const MeshImport& import, bool withCamera) {
+  const tinygltf::Model model = loadModel(file, lowerExtension(file) == ".glb");
+  return Importer(scene, file, model, import, withCamera).run();
+}
+
+}  // namespace
+
+void appendGltf(Scene& scene, const fs::path& file, const MeshImport& import,
+                bool withCameraAndLights) {
+  importGltf(scene, file, import, withCameraAndLights);
+}
+
+Scene loadGltfScene(const fs::path& file, const LoadOptions& options) {
+  Scene scene;
+  scene.source = file;
+  MeshImport import;
+  import.load = options;
+  if (!importGltf(scene, file, import, true)) scene.camera = framingCamera(scene);
+  if (scene.lights.empty()) scene.lights.push_back(defaultLight(scene.camera));
+  return scene;
+}
+
+}  // namespace kdtrace

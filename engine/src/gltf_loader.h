@@ -1,0 +1,21 @@
+// glTF 2.0 (.gltf and .glb) through tinygltf 2.7 (the only file that includes it).
+#pragma once
+
+#include <filesystem>
+
+#include "kdtrace/scene.h"
+#include "mesh_utils.h"
+
+namespace kdtrace {
+
+/// Appends the default scene's meshes (one Mesh per primitive, in node order) with the node
+/// transforms applied, and, without a material override, its materials (PBR mapped to Phong) and
+/// base-colour textures. With `withCameraAndLights` it also takes the first perspective camera and
+/// the KHR_lights_punctual lights. External files must stay inside the file's folder.
+void appendGltf(Scene& scene, const std::filesystem::path& file, const MeshImport& import,
+                bool withCameraAndLights = false);
+
+/// The glTF file as a whole scene; a framing camera and a default light where it has none.
+Scene loadGltfScene(const std::filesystem::path& file, const LoadOptions& options);
+
+}  // namespace kdtrace
