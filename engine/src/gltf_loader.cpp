@@ -7,12 +7,12 @@
 #include <cstring>
 #include <limits>
 #include <map>
-#include <regex>
 
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/quaternion.hpp>
 
 #include "gltf_convert.h"
+#include "gltf_file_guard.h"
 #include "kdtrace/error.h"
 #include "mesh_file.h"
 #include "scene_assembly.h"
@@ -22,45 +22,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-/// No buffer or image file may be larger than this (tinygltf 2.7 has no cap of its own).
-constexpr std::uintmax_t kMaxFileBytes = 512ull << 20;
-
-/// tinygltf 2.7 opens any URI it is given (`../../etc/hostname`, `/etc/passwd`), so every file it
-/// asks for passes through here: only plain relative paths that stay inside the glTF file's folder
-/// (symbolic links resolved) are served. The first refusal is kept, and the load fails with it even
-/// where tinygltf would only have warned (it does so for images).
-struct FsGuard {
-  fs::path root;  ///< absolute, lexically normal folder of the glTF file
-  std::string refusal;
-
-  bool allowed(const std::string& path) {
-    const std::string prefix = root.string() + "/";
-    if (path.compare(0, prefix.size(), prefix) != 0) return refuse(path, "is outside the folder");
-    const std::string rel = path.substr(prefix.size());
-    if (rel.empty() || rel[0] == '/' || rel[0] == '\\') return refuse(rel, "is an absolute path");
-    static const std::regex scheme("^[A-Za-z][A-Za-z0-9+.-]*:");
-    if (std::regex_search(rel, scheme)) return refuse(rel, "has a URI scheme (only data: is read)");
-    const fs::path normal = (root / rel).lexically_normal();
-    const fs::path up = normal.lexically_relative(root);
-    if (up.empty() || *up.begin() == "..") return refuse(rel, "escapes the glTF file's folder");
-    std::error_code ec;
-    const fs::path real = fs::weakly_canonical(normal, ec),
-                   realRoot = fs::weakly_canonical(root, ec);
-    const fs::path realUp = real.lexically_relative(realRoot);
-    if (ec || realUp.empty() || *realUp.begin() == "..")
-      return refuse(rel, "leads outside the glTF file's folder (symbolic link)");
-    return true;
-  }
-
-  bool refuse(const std::string& what, const std::string& why) {
-    if (refusal.empty()) refusal = "URI \"" + what + "\" " + why + ": refused";
-    return false;
-  }
-};
-
-bool fileExists(const std::string& path, void* user) {
-  FsGuard& guard = *static_cast<FsGuard*>(user);
-  return guard.allowed(path) && fs::is_regular_file(path);
+bool fileExists(const std::string& path, void* guard) {
+  return static_cast<GltfFileGuard*>(guard)->allowed(path) && fs::is_regular_file(path);
 }
 
 std::string expandFilePath(const std::string& path, void*) {
@@ -69,24 +32,10 @@ std::string expandFilePath(const std::string& path, void*) {
 
 bool readWholeFile(std::vector<unsigned char>* out, std::string* err, const std::string& path,
                    void* user) {
-  FsGuard& guard = *static_cast<FsGuard*>(user);
-  if (!guard.allowed(path)) {
-    if (err) *err += guard.refusal + "\n";
-    return false;
-  }
-  std::error_code ec;
-  const std::uintmax_t size = fs::file_size(path, ec);
-  if (ec || size > kMaxFileBytes) {
-    guard.refuse(path, ec ? "cannot be read" : "is larger than 512 MiB");
-    if (err) *err += guard.refusal + "\n";
-    return false;
-  }
-  std::FILE* f = std::fopen(path.c_str(), "rb");
-  if (!f) return guard.refuse(path, "cannot be opened");
-  out->resize(size);
-  const bool ok = std::fread(out->data(), 1, size, f) == size;
-  std::fclose(f);
-  return ok || guard.refuse(path, "could not be read completely");
+  GltfFileGuard& guard = *static_cast<GltfFileGuard*>(user);
+  if (guard.read(path, *out)) return true;
+  if (err) *err += guard.refusal() + "\n";
+  return false;
 }
 
 bool writeWholeFile(std::string* err, const std::string&, const std::vector<unsigned char>&,
@@ -120,7 +69,7 @@ tinygltf::Image decodeImage(const tinygltf::Image& encoded, int index, const std
 
 tinygltf::Model loadModel(const fs::path& file, bool binary) {
   const fs::path absolute = fs::absolute(file).lexically_normal();
-  FsGuard guard{absolute.parent_path(), {}};
+  GltfFileGuard guard(absolute.parent_path());
   tinygltf::TinyGLTF loader;
   loader.SetFsCallbacks({&fileExists, &expandFilePath, &readWholeFile, &writeWholeFile, &guard});
   loader.SetImageLoader(&keepEncodedImage, nullptr);
@@ -128,24 +77,9 @@ tinygltf::Model loadModel(const fs::path& file, bool binary) {
   std::string err, warn;
   const bool ok = binary ? loader.LoadBinaryFromFile(&model, &err, &warn, absolute.string())
                          : loader.LoadASCIIFromFile(&model, &err, &warn, absolute.string());
-  if (!guard.refusal.empty()) throw InputError(file.string(), guard.refusal);
+  if (!guard.refusal().empty()) throw InputError(file.string(), guard.refusal());
   if (!ok) throw InputError(file.string(), "cannot load glTF: " + (err.empty() ? warn : err));
   return model;
-}
-
-/// `%20`-style escapes in a relative URI.
-std::string decodeUri(const std::string& uri) {
-  std::string out;
-  for (std::size_t i = 0; i < uri.size(); ++i) {
-    if (uri[i] == '%' && i + 2 < uri.size() && std::isxdigit(uri[i + 1]) &&
-        std::isxdigit(uri[i + 2])) {
-      out += char(std::stoi(uri.substr(i + 1, 2), nullptr, 16));
-      i += 2;
-    } else {
-      out += uri[i];
-    }
-  }
-  return out;
 }
 
 Texture::Wrap toWrap(int mode) {
