@@ -1,0 +1,151 @@
+#!/usr/bin/env bash
+# End-to-end test of kdtrace-view under Xvfb (Mesa llvmpipe), driven by real key and mouse events
+# from xdotool. Usage: viewer-e2e.sh KDTRACE_VIEW KDTRACE PROJECT_DIR
+# Exit 0: pass, 1: fail, 77: skipped (no xvfb-run, xdotool or ImageMagick).
+# With KDTRACE_E2E_SCREENSHOTS=DIR it also writes the docs' screenshots (panel shown) to DIR.
+set -uo pipefail
+
+view=$1 cli=$2 project=$3
+for tool in xvfb-run xdotool compare convert; do
+  if ! command -v "$tool" >/dev/null; then
+    echo "viewer-e2e: SKIP, $tool not found (scripts/install-deps.sh installs it)"
+    exit 77
+  fi
+done
+if [ -z "${KDTRACE_E2E_INNER:-}" ]; then
+  export KDTRACE_E2E_INNER=1
+  exec xvfb-run -a -s "-screen 0 1280x1024x24" "$0" "$@"
+fi
+
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+scene=$project/scenes/default.json
+[ -f "$scene" ] || scene=$project/tests/data/ui/diffuse_sphere.json
+diffuse=$project/tests/data/ui/diffuse_sphere.json
+W=320 H=240
+failures=0
+fail() { echo "viewer-e2e: FAIL: $*"; failures=$((failures + 1)); }
+note() { echo "viewer-e2e: $*"; }
+
+# Starts the viewer in the background; sets $pid and $wid.
+start_viewer() {
+  "$view" "$@" >>"$work/viewer.log" 2>&1 &
+  pid=$!
+  wid=$(timeout 20 xdotool search --sync --name kdtrace | head -1)
+  [ -n "$wid" ] || { fail "no window"; return 1; }
+  sleep 0.3
+}
+key() { xdotool windowfocus --sync "$wid" key "$1"; }
+wait_file() {
+  for _ in $(seq 300); do [ -s "$1" ] && return 0; sleep 0.05; done
+  fail "timed out waiting for $1"
+  return 1
+}
+# Presses p and waits for the n-th dump.
+dump() { key p; wait_file "$work/view-$1.png"; }
+# Presses Esc and waits for the viewer; sets $quit_seconds.
+quit_viewer() {
+  local t0 rc=0
+  t0=$(date +%s.%N)
+  key Escape
+  wait "$pid" || rc=$?
+  quit_seconds=$(echo "$(date +%s.%N) - $t0" | bc)
+  [ "$rc" -eq 0 ] || fail "viewer exited with $rc"
+}
+psnr() { compare -metric PSNR "$1" "$2" null: 2>&1 | awk '{print $1}'; }
+# Mean absolute difference per channel, in 1/255 units: "r g b".
+mad255() {
+  convert "$1" "$2" -compose difference -composite -separate -format "%[fx:mean*255] " info:
+}
+at_least() { awk -v a="$1" -v b="$2" 'BEGIN { exit !(a == "inf" || a + 0 >= b) }'; }
+
+# 1. x traces the view and matches `kdtrace render`; y returns to the OpenGL image; a mouse drag
+#    leaves ray-trace mode too.
+note "scene $scene"
+start_viewer "$scene" --width $W --height $H --threads 2 --no-panel \
+  --dump-prefix "$work/view" --screenshot-on-trace-done "$work/traced.png"
+dump 0
+key x
+wait_file "$work/traced.png"
+key y
+dump 1
+cp "$work/traced.png" "$work/traced-first.png"
+rm -f "$work/traced.png"
+key x
+wait_file "$work/traced.png" || true
+xdotool mousemove --window "$wid" 100 100 mousedown 1 mousemove --window "$wid" 160 120 mouseup 1
+sleep 0.3
+dump 2
+key r
+sleep 0.2
+dump 3
+quit_viewer
+"$cli" render "$scene" --width $W --height $H --threads 2 -o "$work/cli.png" >/dev/null 2>&1 ||
+  fail "kdtrace render failed"
+p=$(psnr "$work/traced-first.png" "$work/cli.png")
+note "PSNR(viewer trace, kdtrace render) = $p dB"
+at_least "$p" 40 || fail "viewer trace differs from kdtrace render"
+if [ "$scene" = "$project/scenes/default.json" ]; then
+  # Mirrors, glass and shadows: the trace must look different from the GL preview.
+  p=$(psnr "$work/traced-first.png" "$work/view-0.png")
+  note "PSNR(viewer trace, GL preview) = $p dB (reflections and shadows only in the trace)"
+  at_least "$p" 40 && fail "the traced image looks like the GL preview"
+fi
+p=$(psnr "$work/view-0.png" "$work/view-1.png")
+note "PSNR(GL before x, GL after y) = $p dB"
+at_least "$p" 60 || fail "y did not return to the OpenGL image"
+p=$(psnr "$work/view-2.png" "$work/view-0.png")
+note "PSNR(after drag, GL at start) = $p dB (the view moved)"
+at_least "$p" 60 && fail "a drag did not move the camera"
+p=$(psnr "$work/view-3.png" "$work/view-0.png")
+note "PSNR(after drag and r, GL at start) = $p dB"
+at_least "$p" 60 || fail "the drag did not return to OpenGL, or r did not reset the camera"
+
+# 2. Only ambient and diffuse terms, no shadows: the two renderers agree.
+rm -f "$work"/view-*.png "$work/traced.png"
+start_viewer "$diffuse" --width $W --height $H --threads 2 --no-panel \
+  --dump-prefix "$work/view" --screenshot-on-trace-done "$work/traced.png"
+dump 0
+key x
+wait_file "$work/traced.png"
+quit_viewer
+read -r r g b <<<"$(mad255 "$work/view-0.png" "$work/traced.png")"
+note "mean |GL - traced| per channel (1/255): R $r G $g B $b"
+for c in $r $g $b; do
+  awk -v c="$c" 'BEGIN { exit !(c <= 2) }' || fail "GL and traced images differ by $c/255"
+done
+
+# 3. Closing the window during a long trace exits quickly and cleanly.
+start_viewer "$scene" --width 640 --height 480 --spp 64 --threads 2 --no-panel
+key x
+sleep 0.5
+quit_viewer
+note "Esc during a trace: the viewer exited in $quit_seconds s"
+awk -v t="$quit_seconds" 'BEGIN { exit !(t < 3) }' || fail "closing during a trace took $quit_seconds s"
+
+# 4. A scene error is a message on stderr and exit code 2.
+rc=0
+"$view" "$work/missing.json" 2>"$work/err.txt" || rc=$?
+[ "$rc" -eq 2 ] && grep -q "missing.json" "$work/err.txt" || fail "bad scene: exit $rc"
+
+if [ -n "${KDTRACE_E2E_SCREENSHOTS:-}" ]; then
+  out=$KDTRACE_E2E_SCREENSHOTS
+  start_viewer "$scene" --width 960 --height 640 --threads 2 --screenshot-on-trace-done \
+    "$work/shot-traced.png"
+  import -window "$wid" "$out/viewer-opengl.png"
+  key x
+  wait_file "$work/shot-traced.png"
+  sleep 0.3
+  import -window "$wid" "$out/viewer-raytraced.png"
+  key c
+  sleep 0.3
+  import -window "$wid" "$out/viewer-compare-split.png"
+  key c
+  sleep 0.3
+  import -window "$wid" "$out/viewer-compare-difference.png"
+  quit_viewer
+  note "screenshots in $out"
+fi
+
+[ "$failures" -eq 0 ] || { cat "$work/viewer.log"; exit 1; }
+note "PASS"
