@@ -185,6 +185,10 @@ void writeImage(const std::filesystem::path& path, const Image& image) {
   if (image.width <= 0 || image.height <= 0 ||
       image.rgb.size() != std::size_t(image.width) * image.height)
     throw InputError(path.string(), "image has no or inconsistent pixels");
+  if (!image.depth.empty() &&
+      (image.depth.size() != image.rgb.size() || image.normal.size() != image.rgb.size() ||
+       image.primId.size() != image.rgb.size()))
+    throw InputError(path.string(), "image has AOVs of inconsistent sizes");
   const std::filesystem::path temp = temporaryPath(path);
   try {
     writeWithOiio(temp, image, ext == ".png");

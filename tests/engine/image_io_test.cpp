@@ -104,6 +104,9 @@ TEST_F(ImageIo, FailedWriteLeavesNothingBehindAndNamesThePath) {
   Image broken = testImage(2, 2);
   broken.width = 3;
   EXPECT_THROW(writeImage(dir_ / "out.png", broken), InputError);
+  Image partialAovs = testImage(2, 2);
+  partialAovs.depth.assign(4, 1.0f);  // no normals or ids
+  EXPECT_THROW(writeImage(dir_ / "out.exr", partialAovs), InputError);
   EXPECT_TRUE(listing().empty());
 }
 

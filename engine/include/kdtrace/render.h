@@ -20,13 +20,13 @@ enum class AaPattern { Grid, Jitter, Random };
 struct RenderSettings {
   int width = 0;   ///< 0: the camera's
   int height = 0;  ///< 0: the camera's
-  int spp = 1;     ///< primary samples per pixel
+  int spp = 1;     ///< primary samples per pixel (one sample is the pixel centre, any pattern)
   AaPattern aa = AaPattern::Jitter;
   int maxDepth = 5;  ///< recursion depth of reflection/refraction rays (0: primary rays only)
   int threads = 0;   ///< 0: all hardware threads
   std::uint64_t seed = 0;
   int tileSize = 32;
-  bool aovs = false;  ///< also fill Image::depth, normal and primId
+  bool aovs = false;  ///< also fill Image::depth, normal and primId (one more primary ray/pixel)
 };
 
 struct RayCounts {

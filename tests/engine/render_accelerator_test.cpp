@@ -1,0 +1,60 @@
+// The tracer asks its questions through the Accelerator interface only: the kd-tree and brute
+// force give the same picture.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+
+#include "kdtrace/image_io.h"
+#include "kdtrace/render.h"
+#include "kdtrace/scene_geometry.h"
+#include "render_test_scene.h"
+
+namespace kdtrace {
+namespace {
+
+TEST(RenderAccelerator, KdTreeAndBruteForceRenderTheSameImage) {
+  Scene scene = test::emptyScene();
+  scene.ambient = glm::vec3(0.1f);
+  Material diffuse = test::blackMaterial();
+  diffuse.ka = diffuse.kd = {0.6f, 0.5f, 0.4f};
+  diffuse.ks = glm::vec3(0.3f);
+  Material mirror = test::blackMaterial();
+  mirror.kr = glm::vec3(0.8f);
+  Material glass = test::blackMaterial();
+  glass.kt = glm::vec3(0.9f);
+  test::addHorizontalSquare(scene, 0.0f, 5.0f, test::addMaterial(scene, diffuse));
+  // A staircase of boxes: many triangles at different depths for the tree to split.
+  for (int i = 0; i < 6; ++i) {
+    const float x = -2.5f + float(i) * 0.9f;
+    const int material =
+        test::addMaterial(scene, i % 3 == 0 ? diffuse : (i % 3 == 1 ? mirror : glass));
+    test::addBox(scene, {x, 0.0f, -0.5f - 0.3f * float(i)},
+                 {x + 0.7f, 0.4f + 0.3f * float(i), 0.3f}, material);
+  }
+  scene.lights.push_back(test::pointLight({1.0f, 4.0f, 3.0f}, glm::vec3(0.9f)));
+  scene.camera.position = {0.5f, 2.5f, 6.0f};
+  scene.camera.lookAt = {0.0f, 0.6f, 0.0f};
+  scene.camera.width = 80;
+  scene.camera.height = 60;
+  RenderSettings settings;
+  settings.threads = 2;
+  settings.aovs = true;
+  const SceneGeometry brute(scene, test::bruteForce());
+  const SceneGeometry tree(scene, {});
+  const Image a = render(scene, brute, settings).image, b = render(scene, tree, settings).image;
+  // A ray exactly through an edge shared by two triangles may be given either of them (both are
+  // correct closest hits), so compare the pictures, not the ids.
+  int differing = 0;
+  for (std::size_t i = 0; i < a.rgb.size(); ++i) {
+    for (int c = 0; c < 3; ++c) {
+      const int d = std::abs(int(linearToSrgb8(a.rgb[i][c])) - int(linearToSrgb8(b.rgb[i][c])));
+      EXPECT_LE(d, 1) << "pixel " << i % 80 << "," << i / 80 << " channel " << c;
+      differing += d != 0;
+    }
+    EXPECT_FLOAT_EQ(a.depth[i], b.depth[i]) << "pixel " << i % 80 << "," << i / 80;
+  }
+  EXPECT_LE(differing, 10);
+}
+
+}  // namespace
+}  // namespace kdtrace
