@@ -104,8 +104,15 @@ void Builder::split(NodeData& node, const SplitChoice& s, NodeData& left, NodeDa
     if (e.type() == EventType::Start && flags[e.tri()] == kBoth) straddlers.push_back(e.tri());
 
   for (int a = 0; a < 3; ++a) {
-    left.events[a].reserve(node.events[a].size());
-    right.events[a].reserve(node.events[a].size());
+    std::size_t nl = 0, nr = 0;
+    for (const Event& e : node.events[a]) {
+      const std::uint8_t f = flags[e.tri()];
+      nl += f == kLeft;
+      nr += f == kRight;
+    }
+    // Room for the straddlers' clipped events too: at most two per straddler and side.
+    left.events[a].reserve(nl + 2 * straddlers.size());
+    right.events[a].reserve(nr + 2 * straddlers.size());
     for (const Event& e : node.events[a]) {
       const std::uint8_t f = flags[e.tri()];
       if (f == kLeft) left.events[a].push_back(e);
@@ -122,8 +129,6 @@ void Builder::split(NodeData& node, const SplitChoice& s, NodeData& left, NodeDa
   right.box.lo[s.axis] = s.pos;
   clipStraddlers(straddlers, left);
   clipStraddlers(straddlers, right);
-  for (NodeData* child : {&left, &right})
-    for (EventList& list : child->events) list.shrink_to_fit();
   memory_.add(left.bytes() + right.bytes());
   release(node, memory_);
 }
@@ -139,11 +144,12 @@ void Builder::clipStraddlers(const std::vector<std::uint32_t>& straddlers, NodeD
     for (int a = 0; a < 3; ++a) addEvents(fresh[a], t, b, a);
   }
   for (int a = 0; a < 3; ++a) {
+    if (fresh[a].empty()) continue;
     std::sort(fresh[a].begin(), fresh[a].end());
-    EventList merged(child.events[a].size() + fresh[a].size());
-    std::merge(child.events[a].begin(), child.events[a].end(), fresh[a].begin(), fresh[a].end(),
-               merged.begin());
-    child.events[a].swap(merged);
+    EventList& list = child.events[a];
+    const std::size_t mid = list.size();
+    list.insert(list.end(), fresh[a].begin(), fresh[a].end());  // within the reserved room
+    std::inplace_merge(list.begin(), list.begin() + mid, list.end());
   }
 }
 

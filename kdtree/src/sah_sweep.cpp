@@ -16,11 +16,14 @@ struct AxisSweep {
   double invArea;
   SplitChoice& best;
 
-  /// Wald & Havran eq. 3 with λ: C = λ(p)·(K_T + K_I·(P_L·N_L + P_R·N_R)), where λ = 1 −
-  /// emptyBonus when one side has no triangle (its volume is non-zero: p lies strictly inside).
-  double cost(double pl, double pr, std::size_t nl, std::size_t nr) const {
+  /// Wald & Havran eq. 3, C = λ·(K_T + K_I·(P_L·N_L + P_R·N_R)), with their λ = 1 − emptyBonus for
+  /// a split with an empty side, here scaled by the fraction of the node's extent along the axis
+  /// that the empty side takes: with W&H's constant λ every cut of an empty sliver, however thin,
+  /// passes the termination test (a thin slab keeps most of the node's area), and the tree runs to
+  /// its depth limit.
+  double cost(double pl, double pr, std::size_t nl, std::size_t nr, double emptyFraction) const {
     const double c = config.traversalCost + config.intersectionCost * (pl * nl + pr * nr);
-    return (nl == 0 || nr == 0) ? c * (1.0 - config.emptyBonus) : c;
+    return (nl == 0 || nr == 0) ? c * (1.0 - config.emptyBonus * emptyFraction) : c;
   }
 
   void candidate(float p, std::size_t nl, std::size_t np, std::size_t nr) {
@@ -28,7 +31,10 @@ struct AxisSweep {
     const double e1 = double(box.hi[a1]) - box.lo[a1], e2 = double(box.hi[a2]) - box.lo[a2];
     const double pl = area(double(p) - box.lo[axis], e1, e2) * invArea;
     const double pr = area(double(box.hi[axis]) - p, e1, e2) * invArea;
-    const double left = cost(pl, pr, nl + np, nr), right = cost(pl, pr, nl, nr + np);
+    const double extent = double(box.hi[axis]) - box.lo[axis];
+    const double fl = (double(p) - box.lo[axis]) / extent, fr = (double(box.hi[axis]) - p) / extent;
+    const double left = cost(pl, pr, nl + np, nr, nl + np == 0 ? fl : fr);
+    const double right = cost(pl, pr, nl, nr + np, nl == 0 ? fl : fr);
     const bool planarLeft = left <= right;
     const double c = planarLeft ? left : right;
     if (!best.found || c < best.cost) best = {true, axis, p, planarLeft, c};

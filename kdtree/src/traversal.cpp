@@ -59,6 +59,10 @@ Hit traverse(const std::vector<std::uint64_t>& nodes, const std::vector<std::uin
   if (!clipToBox(ray, inv, bounds, t0, t1)) return hit;
   const WatertightRay wr(ray);
   float best = tMax;
+  // Plain arrays: indexing Vec3 by a run-time axis compiles to a chain of selects.
+  const float org[3] = {ray.org.x, ray.org.y, ray.org.z};
+  const float dir[3] = {ray.dir.x, ray.dir.y, ray.dir.z};
+  const float rcp[3] = {inv.x, inv.y, inv.z};
 
   StackEntry stack[kStackSize];
   int top = 0;
@@ -67,7 +71,7 @@ Hit traverse(const std::vector<std::uint64_t>& nodes, const std::vector<std::uin
     const detail::NodeView node{nodes[index]};
     if (!node.isLeaf()) {
       const int axis = node.axis();
-      const float split = node.split(), o = ray.org[axis], d = ray.dir[axis];
+      const float split = node.split(), o = org[axis], d = dir[axis];
       const std::uint32_t below = index + 1, above = node.aboveChild();
       if (d == 0.0f) {
         // Parallel to the plane: the ray stays on its side, or in the plane, where both sides
@@ -82,7 +86,7 @@ Hit traverse(const std::vector<std::uint64_t>& nodes, const std::vector<std::uin
         }
         continue;
       }
-      const float tp = (split - o) * inv[axis];
+      const float tp = (split - o) * rcp[axis];
       const float err = std::fabs(tp) * kWiden;
       const float tpLo = tp - err, tpHi = tp + err;
       // The ray is below the plane for t < tp when it moves up, above it when it moves down, so

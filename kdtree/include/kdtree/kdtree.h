@@ -14,13 +14,19 @@ namespace kdt {
 
 /// Every tunable of the build, with its default and the reason for it.
 struct Config {
-  /// Cost of one traversal step relative to one ray/triangle test (pbrt-v3 uses 1 : 80; Wald &
-  /// Havran use K_T = 15, K_I = 20). Measured per tree in bench/.
-  float traversalCost = 15.0f;
-  float intersectionCost = 20.0f;
-  /// Factor (1 - emptyBonus) applied to the cost of a split that leaves one side empty, so that the
-  /// tree cuts off empty space early (Wald & Havran's λ; pbrt-v3 uses 0.5).
-  float emptyBonus = 0.2f;
+  /// Cost of one traversal step relative to one ray/triangle test. Only the ratio matters (every
+  /// decision compares costs in the same units). Wald & Havran use K_T : K_I = 15 : 20, pbrt-v3
+  /// 1 : 80; both give trees that keep splitting the cells around mesh vertices to the depth
+  /// limit (8.6 nodes and 5.7 leaf references per triangle on 15 bunnies). Here a node visit is
+  /// mostly a cache miss, and 3 : 1 measured as fast on the bunny and the 1M-triangle grid
+  /// (bench/kdtree_bench.cpp, docs/kdtree.md) at 1.4 nodes and 2.5 references per triangle,
+  /// which keeps the tree within 64 bytes per triangle.
+  float traversalCost = 3.0f;
+  float intersectionCost = 1.0f;
+  /// Bonus for a split with an empty side (Wald & Havran's λ = 1 − emptyBonus, pbrt-v3's
+  /// emptyBonus), scaled by the fraction of the node's extent the empty side takes, so that thin
+  /// empty slivers earn little: cutting off empty space early pays for every ray that misses it.
+  float emptyBonus = 0.8f;
   /// Maximum depth; a negative value means 8 + 1.3·log2(N), the rule of pbrt-v3.
   int maxDepth = -1;
   /// Worker threads for the build; 0 means all hardware threads. The tree is identical for any

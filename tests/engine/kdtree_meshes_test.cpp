@@ -1,0 +1,61 @@
+// The kd-tree agrees with brute force on real meshes, loaded through the scene loader with their
+// degenerate triangles kept (so ids are the file's order). Brute force costs rays × triangles, so
+// the bunny (69k triangles) gets 1.5·10^3 rays and the smaller meshes 5·10^3.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "../kdtree/kdtree_test_support.h"
+#include "kdtrace/scene_loader.h"
+
+namespace kdtrace {
+namespace {
+
+std::vector<kdt::Triangle> flatten(const Scene& scene) {
+  std::vector<kdt::Triangle> tris;
+  for (const Mesh& m : scene.meshes)
+    for (const glm::uvec3& t : m.triangles) {
+      const glm::vec3 a = m.positions[t.x], b = m.positions[t.y], c = m.positions[t.z];
+      tris.push_back({{a.x, a.y, a.z}, {b.x, b.y, b.z}, {c.x, c.y, c.z}});
+    }
+  return tris;
+}
+
+void expectAgreementOnMesh(const char* relative, int rays, std::uint32_t seed) {
+  const std::filesystem::path path = std::filesystem::path(KDTRACE_ASSETS_DIR) / relative;
+  if (!std::filesystem::exists(path)) GTEST_SKIP() << "asset missing: " << path;
+  const std::vector<kdt::Triangle> tris = flatten(loadScene(path, {.keepDegenerate = true}));
+  ASSERT_FALSE(tris.empty()) << path;
+  const kdt::KdTree tree(tris);
+  kdt::testing::RayGenerator gen(tris, tree.bounds(), seed);
+  int failures = 0;
+  for (int i = 0; i < rays && failures < 5; ++i) {
+    kdt::Ray ray;
+    float tMin, tMax;
+    gen.next(ray, tMin, tMax);
+    const std::string problem = kdt::testing::compare(tree, ray, tMin, tMax);
+    if (!problem.empty()) {
+      ++failures;
+      ADD_FAILURE() << path.filename() << " ray " << i << " (seed " << seed << "): " << problem;
+    }
+  }
+}
+
+TEST(KdTreeMeshes, MatchesBruteForceOnTheBunny) {
+  expectAgreementOnMesh("meshes/stanford-bunny.obj", 1500, 51);
+}
+
+TEST(KdTreeMeshes, MatchesBruteForceOnTheTeapot) {
+  expectAgreementOnMesh("meshes/teapot.obj", 5000, 52);
+}
+
+TEST(KdTreeMeshes, MatchesBruteForceOnTheCow) {
+  expectAgreementOnMesh("meshes/cow.obj", 5000, 53);
+}
+
+TEST(KdTreeMeshes, MatchesBruteForceOnTheFandisk) {
+  expectAgreementOnMesh("meshes/fandisk.obj", 5000, 54);
+}
+
+}  // namespace
+}  // namespace kdtrace
