@@ -17,8 +17,11 @@ void addRenderSettingsOptions(CLI::App& cmd, RenderSettings& s) {
   cmd.add_option("--threads", s.threads, "Worker threads (0: all cores)")
       ->check(CLI::Range(0, kMaxThreads))
       ->capture_default_str();
-  cmd.add_option("--width", s.width, "Image width (default: the scene camera's)");
-  cmd.add_option("--height", s.height, "Image height (default: the scene camera's)");
+  // 0 in RenderSettings means "the camera's"; on the command line a size must be given for real.
+  cmd.add_option("--width", s.width, "Image width (default: the scene camera's)")
+      ->check(CLI::Range(1, kMaxImageSide));
+  cmd.add_option("--height", s.height, "Image height (default: the scene camera's)")
+      ->check(CLI::Range(1, kMaxImageSide));
   cmd.add_option("--seed", s.seed, "Seed of the per-pixel sample sequences")->capture_default_str();
 }
 

@@ -11,6 +11,9 @@ namespace kdtrace::cli {
 /// More threads than this is a typo, not a machine.
 inline constexpr int kMaxThreads = 4096;
 
+/// The largest image side the renderer accepts (render() checks the pixel count too).
+inline constexpr int kMaxImageSide = 65536;
+
 struct AcceleratorChoice {
   AcceleratorKind kind = AcceleratorKind::KdTree;
   kdt::TriangleTest test = kdt::TriangleTest::Watertight;
