@@ -73,7 +73,8 @@ cp "$work/traced.png" "$work/traced-first.png"
 rm -f "$work/traced.png"
 key x
 wait_file "$work/traced.png" || true
-xdotool mousemove --window "$wid" 100 100 mousedown 1 mousemove --window "$wid" 160 120 mouseup 1
+xdotool mousemove --window "$wid" 100 100 sleep 0.1 mousedown 1 sleep 0.1 \
+  mousemove --window "$wid" 130 110 sleep 0.1 mousemove --window "$wid" 160 120 sleep 0.1 mouseup 1
 sleep 0.3
 dump 2
 key r
@@ -95,8 +96,10 @@ p=$(psnr "$work/view-0.png" "$work/view-1.png")
 note "PSNR(GL before x, GL after y) = $p dB"
 at_least "$p" 60 || fail "y did not return to the OpenGL image"
 p=$(psnr "$work/view-2.png" "$work/view-0.png")
-note "PSNR(after drag, GL at start) = $p dB (the view moved)"
+q=$(psnr "$work/view-2.png" "$work/traced.png")
+note "after a drag: PSNR to the GL start view $p dB, to the traced image $q dB (both differ)"
 at_least "$p" 60 && fail "a drag did not move the camera"
+at_least "$q" 60 && fail "a drag did not leave the ray-traced image"
 p=$(psnr "$work/view-3.png" "$work/view-0.png")
 note "PSNR(after drag and r, GL at start) = $p dB"
 at_least "$p" 60 || fail "the drag did not return to OpenGL, or r did not reset the camera"

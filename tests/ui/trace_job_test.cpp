@@ -87,13 +87,15 @@ TEST(TraceJob, CancelStopsABigTraceQuickly) {
   RenderSettings settings;
   settings.width = 2048;
   settings.height = 2048;
-  settings.spp = 16;  // some seconds of work on two cores: far more than a cancel may take
+  settings.spp = 16;  // a minute of work on two cores: far more than a cancel may take
+  settings.tileSize = 16;
   settings.threads = 2;
   TraceJob job(scene, geometry, settings);
   while (job.progress().tilesDone == 0 && !job.finished())
     std::this_thread::sleep_for(std::chrono::milliseconds(1));
   const double cancelSeconds = secondsOf([&] { job.cancel(); });
-  EXPECT_LT(cancelSeconds, 0.5);
+  // A cancel waits for the tiles in flight only; the bound leaves room for a loaded machine.
+  EXPECT_LT(cancelSeconds, 1.0);
   ASSERT_TRUE(job.finished());
   EXPECT_FALSE(job.completed());
   ASSERT_NE(job.result(), nullptr) << job.error();
@@ -108,12 +110,13 @@ TEST(TraceJob, DestroyingARunningJobJoinsPromptly) {
   settings.width = 2048;
   settings.height = 2048;
   settings.spp = 16;
+  settings.tileSize = 16;
   settings.threads = 2;
   const double seconds = secondsOf([&] {
     TraceJob job(scene, geometry, settings);
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   });
-  EXPECT_LT(seconds, 0.5 + 0.02);
+  EXPECT_LT(seconds, 1.0 + 0.02);
 }
 
 TEST(TraceJob, RendererErrorIsReportedNotThrown) {

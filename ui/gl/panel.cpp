@@ -38,9 +38,9 @@ void drawStatus(const PanelModel& m, PanelRequests& r) {
     const RenderStats& s = *m.lastRender;
     ImGui::Text("last render: %dx%d in %.3f s, %.2f Mrays/s", s.width, s.height, s.seconds,
                 s.seconds > 0 ? double(s.rays.total()) / s.seconds * 1e-6 : 0.0);
-    ImGui::Text("rays: %llu primary, %llu shadow, %llu refl., %llu refr.",
-                static_cast<unsigned long long>(s.rays.primary),
-                static_cast<unsigned long long>(s.rays.shadow),
+    ImGui::Text("rays: %llu primary, %llu shadow,", static_cast<unsigned long long>(s.rays.primary),
+                static_cast<unsigned long long>(s.rays.shadow));
+    ImGui::Text("      %llu reflection, %llu refraction",
                 static_cast<unsigned long long>(s.rays.reflection),
                 static_cast<unsigned long long>(s.rays.refraction));
   }
@@ -92,11 +92,11 @@ bool drawLight(Light& l) {
 
 bool drawLights(ShadingParams& p) {
   bool edited = false;
-  if (!ImGui::CollapsingHeader("Lights", ImGuiTreeNodeFlags_DefaultOpen)) return false;
+  if (!ImGui::CollapsingHeader("Lights")) return false;
   edited |= colour("ambient", p.ambient);
   for (std::size_t i = 0; i < p.lights.size(); ++i) {
     ImGui::PushID(int(i));
-    const bool open = ImGui::TreeNodeEx("light", ImGuiTreeNodeFlags_DefaultOpen, "light %zu", i);
+    const bool open = ImGui::TreeNodeEx("light", 0, "light %zu", i);
     ImGui::SameLine();
     const bool remove = ImGui::SmallButton("remove");
     if (open) {
@@ -121,8 +121,7 @@ bool drawLights(ShadingParams& p) {
 
 bool drawMaterials(PanelModel& m) {
   ShadingParams& p = *m.params;
-  if (!ImGui::CollapsingHeader("Materials", ImGuiTreeNodeFlags_DefaultOpen) || p.materials.empty())
-    return false;
+  if (!ImGui::CollapsingHeader("Materials") || p.materials.empty()) return false;
   m.selectedMaterial = std::clamp(m.selectedMaterial, 0, int(p.materials.size()) - 1);
   if (ImGui::BeginCombo("material", p.materials[std::size_t(m.selectedMaterial)].name.c_str())) {
     for (std::size_t i = 0; i < p.materials.size(); ++i) {
@@ -180,13 +179,17 @@ void drawCompareAndSave(PanelModel& m, PanelRequests& r) {
 PanelRequests drawPanel(PanelModel& m) {
   PanelRequests r;
   ImGui::SetNextWindowPos(ImVec2(8, 8), ImGuiCond_FirstUseEver);
-  ImGui::SetNextWindowSize(ImVec2(340, 0), ImGuiCond_FirstUseEver);
-  ImGui::Begin("kdtrace");
+  // Fits its contents, but never taller than the window (it scrolls then).
+  const float maxHeight = std::max(ImGui::GetIO().DisplaySize.y - 16.0f, 100.0f);
+  ImGui::SetNextWindowSizeConstraints(ImVec2(420, 0), ImVec2(420, maxHeight));
+  ImGui::Begin("kdtrace", nullptr, ImGuiWindowFlags_AlwaysAutoResize);
+  ImGui::PushItemWidth(-150.0f);  // room for the labels
   drawStatus(m, r);
   r.edited |= drawRenderSettings(*m.settings);
   r.edited |= drawLights(*m.params);
   r.edited |= drawMaterials(m);
   drawCompareAndSave(m, r);
+  ImGui::PopItemWidth();
   ImGui::End();
   return r;
 }
