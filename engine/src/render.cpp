@@ -104,7 +104,9 @@ RenderResult render(const Scene& scene, const SceneGeometry& geometry,
   const CameraFrame frame = makeCameraFrame(scene.camera, width, height);
 
   RenderResult result;
-  Image& image = result.image;
+  // With a target, pixels land there as tiles finish, so tileDone may read them (the viewer).
+  Image& image = control.target ? *control.target : result.image;
+  image = Image{};
   image.width = width;
   image.height = height;
   const std::size_t pixels = std::size_t(width) * std::size_t(height);
@@ -138,6 +140,7 @@ RenderResult render(const Scene& scene, const SceneGeometry& geometry,
   });
 
   for (const RayCounts& c : perThread) result.rays += c;
+  if (control.target) result.image = *control.target;
   result.cancelled = !complete || tilesDone.load() < grid.count();
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;

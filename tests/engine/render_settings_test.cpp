@@ -119,6 +119,30 @@ TEST(RenderControlHooks, EveryTileIsReportedOnceAndProgressReachesTheTotal) {
   for (int i = 0; i < 50 * 37; ++i) ASSERT_EQ(covered[i], 1) << "pixel " << i % 50 << "," << i / 50;
 }
 
+TEST(RenderControlHooks, TargetHoldsEachTileWhenItsCallbackRuns) {
+  const Scene scene = floorScene(40, 24);
+  const SceneGeometry geometry(scene, test::bruteForce());
+  RenderSettings s;
+  s.threads = 2;
+  s.tileSize = 16;
+  s.aovs = true;
+  Image target;
+  std::mutex mutex;
+  std::vector<glm::vec3> seen(40 * 24, glm::vec3(-1.0f));
+  RenderControl control;
+  control.target = &target;
+  control.tileDone = [&](const TileRect& r) {
+    std::lock_guard lock(mutex);
+    for (int y = r.y0; y < r.y1; ++y)
+      for (int x = r.x0; x < r.x1; ++x) seen[y * 40 + x] = target.at(x, y);
+  };
+  const RenderResult result = render(scene, geometry, s, control);
+  EXPECT_EQ(target.width, 40);
+  EXPECT_EQ(target.rgb, result.image.rgb);
+  EXPECT_EQ(target.depth, result.image.depth);
+  EXPECT_EQ(seen, result.image.rgb);  // every tile was complete when reported
+}
+
 TEST(RenderControlHooks, CancelledRenderStopsAndSaysSo) {
   const Scene scene = floorScene(64, 64);
   const SceneGeometry geometry(scene, test::bruteForce());
