@@ -119,9 +119,10 @@ TEST(RenderRefraction, TotalInternalReflectionSendsTransmissionIntoReflection) {
   EXPECT_EQ(render(out, outGeometry, settings).image.at(1, 1), kt * above);
 }
 
-TEST(RenderRefraction, RefractDirectionObeysSnellsLaw) {
-  // Checked through the renderer's picture above; here the relation n1 sin θ1 = n2 sin θ2 on a
-  // ray entering the slab face at 45°, seen as where it lands on a floor 1 below.
+TEST(RenderRefraction, RefractedRayLandsWhereSnellsLawPredicts) {
+  // A ray entering water at 45° continues at asin(sin 45° / n) from the normal, so it meets a
+  // floor one unit down at depth·tan of that angle: an edge just beyond that point is seen bright,
+  // just before it dark.
   const double n = 1.33, depth = 1.0;
   Scene scene = test::emptyScene();
   scene.ambient = glm::vec3(1.0f);
@@ -142,7 +143,6 @@ TEST(RenderRefraction, RefractDirectionObeysSnellsLaw) {
     RenderSettings settings = test::exactSettings();
     settings.maxDepth = 1;
     const SceneGeometry geometry(s, test::bruteForce());
-    // Edge just beyond the predicted landing point: bright; just before it: dark.
     EXPECT_EQ(render(s, geometry, settings).image.at(0, 0).x, offset > 0 ? 1.0f : 0.0f)
         << "edge at predicted landing " << landing << " + " << offset;
   }
