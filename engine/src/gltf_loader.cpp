@@ -379,8 +379,13 @@ class Importer {
     if (t.source < 0 || std::size_t(t.source) >= model_.images.size())
       fail("textures[" + std::to_string(index) + "]: image index out of range");
     const tinygltf::Image& image = model_.images[std::size_t(t.source)];
-    if (!image.uri.empty())
-      return addTextureFile(scene_, file_.parent_path() / decodeUri(image.uri), s, u);
+    if (!image.uri.empty()) {
+      try {
+        return addTextureFile(scene_, file_.parent_path() / decodeUri(image.uri), s, u);
+      } catch (const InputError& e) {
+        fail("images[" + std::to_string(t.source) + "]: " + e.what());
+      }
+    }
     const std::string name = where_ + "#images[" + std::to_string(t.source) + "]";
     for (std::size_t i = 0; i < scene_.textures.size(); ++i)
       if (scene_.textures[i].name == name && scene_.textures[i].wrapS == s &&

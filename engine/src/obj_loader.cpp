@@ -52,7 +52,8 @@ glm::vec3 rgb(const tinyobj::real_t c[3]) {
 
 /// MTL's Phong terms map one to one; d/Tr (dissolve) < 1 becomes grey transmission, and the
 /// illumination models with ray-traced reflection (3, 5, 7) mirror with weight Ks.
-Material toMaterial(Scene& scene, const tinyobj::material_t& m, const fs::path& folder) {
+Material toMaterial(Scene& scene, const tinyobj::material_t& m, const fs::path& folder,
+                    const std::string& where) {
   Material out;
   out.name = m.name;
   out.ka = rgb(m.ambient);
@@ -62,8 +63,13 @@ Material toMaterial(Scene& scene, const tinyobj::material_t& m, const fs::path& 
   if (m.ior > 0.0f) out.ior = float(m.ior);
   if (m.dissolve < 1.0f) out.kt = glm::vec3(1.0f - std::clamp(float(m.dissolve), 0.0f, 1.0f));
   if (m.illum == 3 || m.illum == 5 || m.illum == 7) out.kr = out.ks;
-  if (!m.diffuse_texname.empty())
-    out.diffuseTexture = addTextureFile(scene, folder / m.diffuse_texname);
+  if (!m.diffuse_texname.empty()) {
+    try {
+      out.diffuseTexture = addTextureFile(scene, folder / m.diffuse_texname);
+    } catch (const InputError& e) {
+      throw InputError(where, "material \"" + m.name + "\" map_Kd: " + e.what());
+    }
+  }
   return out;
 }
 
@@ -153,7 +159,7 @@ void appendObj(Scene& scene, const fs::path& file, const MeshImport& import) {
   if (import.materialOverride < 0)
     for (const tinyobj::material_t& m : reader.GetMaterials()) {
       materialIndex.push_back(int(scene.materials.size()));
-      scene.materials.push_back(toMaterial(scene, m, file.parent_path()));
+      scene.materials.push_back(toMaterial(scene, m, file.parent_path(), file.string()));
     }
   const auto sceneMaterial = [&](int id) {
     if (import.materialOverride >= 0) return import.materialOverride;

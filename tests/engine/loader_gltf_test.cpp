@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cstring>
+#include <random>
 
 #include "kdtrace/scene_loader.h"
 #include "loader_test_util.h"
@@ -138,6 +139,51 @@ TEST(LoaderGltf, AccessorRunningPastItsBufferViewIsAnInputError) {
                    {"POSITION", "run past the end"});
   expectInputError(dir.write("nodes.gltf", triangleGltf(R"([{"mesh": 0, "children": [0]}])")),
                    {"cycle"});
+}
+
+TEST(LoaderGltf, RandomAccessorRangesLoadOrThrowInputError) {
+  // Every offset, length, stride and count a file may claim is checked before bytes are read: any
+  // combination either loads (with every index in range) or is an InputError, never a crash (this
+  // is the test to run under AddressSanitizer).
+  std::mt19937 rng(2024);
+  std::uniform_int_distribution<int> small(0, 60), coin(0, 2);
+  // Each field keeps its valid value two times in three, so that some files are valid.
+  const auto pick = [&](int valid) { return std::to_string(coin(rng) ? valid : small(rng)); };
+  const int indexTypes[4] = {5121, 5123, 5125, 5126};
+  ScratchDir dir;
+  int loaded = 0, rejected = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    const std::string json =
+        R"({"asset": {"version": "2.0"}, "nodes": [{"mesh": 0}],
+        "meshes": [{"primitives": [{"attributes": {"POSITION": 0}, "indices": 1}]}],
+        "buffers": [{"byteLength": 44, "uri": "data:application/octet-stream;base64,)" +
+        base64(triangleBuffer()) + R"("}],
+        "bufferViews": [{"buffer": 0, "byteOffset": )" +
+        pick(0) + R"(, "byteLength": )" + pick(36) + R"(, "byteStride": )" +
+        std::to_string(4 * (small(rng) / 4) + 12) + R"(},
+          {"buffer": 0, "byteOffset": )" +
+        pick(36) + R"(, "byteLength": )" + pick(6) + R"(}],
+        "accessors": [{"bufferView": 0, "byteOffset": )" +
+        pick(0) + R"(, "componentType": 5126, "count": )" + pick(3) +
+        R"(, "type": "VEC3"}, {"bufferView": 1, "byteOffset": )" + pick(0) +
+        R"(, "componentType": )" + std::to_string(coin(rng) ? 5123 : indexTypes[coin(rng)]) +
+        R"(, "count": )" + pick(3) + R"(, "type": "SCALAR"}]})";
+    try {
+      const Scene s = loadScene(dir.write("r.gltf", json), LoadOptions{.keepDegenerate = true});
+      for (const Mesh& m : s.meshes)
+        for (const glm::uvec3& t : m.triangles)
+          ASSERT_TRUE(t.x < m.positions.size() && t.y < m.positions.size() &&
+                      t.z < m.positions.size())
+              << json;
+      ++loaded;
+    } catch (const InputError&) {
+      ++rejected;
+    } catch (const std::exception& e) {
+      ADD_FAILURE() << "not an InputError: " << e.what() << "\n" << json;
+    }
+  }
+  EXPECT_GT(loaded, 0) << "the generator should also make valid files";
+  EXPECT_GT(rejected, 0);
 }
 
 TEST(LoaderGltf, NodeTransformsComposeParentFirst) {

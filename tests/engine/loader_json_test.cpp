@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
+#include <iterator>
 
 #include "kdtrace/scene_loader.h"
 #include "loader_test_util.h"
@@ -246,6 +248,29 @@ TEST(LoaderJson, RelativeMeshPathsAreRelativeToTheSceneFolder) {
   ASSERT_EQ(s.meshes.size(), 1u);
   EXPECT_EQ(s.triangleCount(), 1u);
   EXPECT_EQ(s.loadStats.normalsComputed, 1u);
+}
+
+TEST(LoaderJson, TheDocumentedExampleLoads) {
+  const auto doc = dataDir() / ".." / ".." / ".." / "docs" / "scene-format.md";
+  std::ifstream in(doc);
+  ASSERT_TRUE(in) << doc;
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::size_t begin = text.find("```json\n"), end = text.find("```\n", begin + 8);
+  ASSERT_NE(begin, std::string::npos) << "no ```json block in " << doc;
+  std::string json = text.substr(begin + 8, end - begin - 8);
+  // Stand-ins for the files the example names: a tiny texture and a one-triangle mesh.
+  const std::size_t png = json.find("tiles.png");
+  ASSERT_NE(png, std::string::npos);
+  json.replace(png, 9, "tiles.ppm");
+  ScratchDir dir;
+  std::filesystem::create_directories(dir.path() / "textures");
+  std::filesystem::copy_file(dataDir() / "checker.ppm", dir.path() / "textures" / "tiles.ppm");
+  dir.write("meshes/bunny.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+  const Scene s = loadScene(dir.write("example.json", json));
+  EXPECT_EQ(s.meshes.size(), 4u) << json;
+  EXPECT_EQ(s.lights.size(), 2u) << json;
+  EXPECT_EQ(s.materials.size(), 4u) << json;
+  EXPECT_EQ(s.textures.size(), 1u) << json;
 }
 
 TEST(LoaderJson, DefaultScenePathIsInTheScenesFolder) {

@@ -118,6 +118,14 @@ TEST(LoaderObj, IndexOutOfRangeIsAnInputError) {
   expectInputError(dir.write("d.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 0 1 2\n"), {"cannot parse"});
 }
 
+TEST(LoaderObj, MissingTextureIsAnInputErrorNamingTheObjAndMaterial) {
+  ScratchDir dir;
+  dir.write("t.mtl", "newmtl skin\nKd 1 1 1\nmap_Kd nowhere.png\n");
+  expectInputError(
+      dir.write("t.obj", "mtllib t.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nusemtl skin\nf 1 2 3\n"),
+      {"material \"skin\" map_Kd", "nowhere.png"});
+}
+
 TEST(LoaderObj, MissingFileIsAnInputError) {
   ScratchDir dir;
   expectInputError(dir.path() / "nothing.obj", {"no such file"});
