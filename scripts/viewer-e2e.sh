@@ -104,18 +104,21 @@ p=$(psnr "$work/view-3.png" "$work/view-0.png")
 note "PSNR(after drag and r, GL at start) = $p dB"
 at_least "$p" 60 || fail "the drag did not return to OpenGL, or r did not reset the camera"
 
-# 2. Only ambient and diffuse terms, no shadows: the two renderers agree.
-rm -f "$work"/view-*.png "$work/traced.png"
-start_viewer "$diffuse" --width $W --height $H --threads 2 --no-panel \
-  --dump-prefix "$work/view" --screenshot-on-trace-done "$work/traced.png"
-dump 0
-key x
-wait_file "$work/traced.png"
-quit_viewer
-read -r r g b <<<"$(mad255 "$work/view-0.png" "$work/traced.png")"
-note "mean |GL - traced| per channel (1/255): R $r G $g B $b"
-for c in $r $g $b; do
-  awk -v c="$c" 'BEGIN { exit !(c <= 2) }' || fail "GL and traced images differ by $c/255"
+# 2. Only ambient and diffuse terms, no shadows (one light, a convex object): the two renderers
+#    agree, untextured and with a bilinear-filtered diffuse texture.
+for flat in "$diffuse" "$project/tests/data/ui/textured_sphere.json"; do
+  rm -f "$work"/view-*.png "$work/traced.png"
+  start_viewer "$flat" --width $W --height $H --threads 2 --no-panel \
+    --dump-prefix "$work/view" --screenshot-on-trace-done "$work/traced.png"
+  dump 0
+  key x
+  wait_file "$work/traced.png"
+  quit_viewer
+  read -r r g b <<<"$(mad255 "$work/view-0.png" "$work/traced.png")"
+  note "$(basename "$flat"): mean |GL - traced| per channel (1/255): R $r G $g B $b"
+  for c in $r $g $b; do
+    awk -v c="$c" 'BEGIN { exit !(c <= 2) }' || fail "GL and traced images differ by $c/255"
+  done
 done
 
 # 3. Closing the window during a long trace exits quickly and cleanly.
