@@ -87,6 +87,32 @@ TEST(RenderAnalytic, DiffusePlaneFollowsCosineOverDistanceSquared) {
     }
 }
 
+TEST(RenderAnalytic, DirectionalLightGivesItsCosineAndIsBlockedAtAnyDistance) {
+  Scene scene = test::emptyScene();
+  scene.ambient = glm::vec3(0.1f);
+  const Material m = phong(glm::vec3(0.5f), {0.6f, 0.5f, 0.4f}, glm::vec3(0.0f), 1.0f);
+  addHorizontalSquare(scene, 0.0f, 10.0f, addMaterial(scene, m));
+  Light sun;
+  sun.type = Light::Type::Directional;
+  sun.direction = glm::normalize(glm::vec3(0.0f, -2.0f, -1.0f));  // travels down and towards -z
+  sun.intensity = {0.9f, 0.8f, 0.7f};
+  scene.lights.push_back(sun);
+  const TopDownCamera cam;
+  scene.camera = cam.camera();
+  const float cosTheta = 2.0f / std::sqrt(5.0f);
+  {
+    const SceneGeometry geometry(scene, test::bruteForce());
+    expectColour(render(scene, geometry, test::exactSettings()).image.at(16, 16),
+                 scene.ambient * m.ka + sun.intensity * m.kd * cosTheta, "lit");
+  }
+  // A small blocker 1000 units up the light's path (behind the camera) still casts the shadow.
+  const glm::vec3 far = -1000.0f * sun.direction;
+  addHorizontalSquare(scene, far.y, 5.0f, addMaterial(scene, m), true, {far.x, far.z});
+  const SceneGeometry geometry(scene, test::bruteForce());
+  expectColour(render(scene, geometry, test::exactSettings()).image.at(16, 16),
+               scene.ambient * m.ka, "shadowed");
+}
+
 /// A mirror floor below, a Phong ceiling above, the light between them.
 Scene mirrorScene(bool withMirror, glm::vec3 kr) {
   Scene scene = test::emptyScene();
