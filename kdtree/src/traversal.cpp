@@ -73,6 +73,9 @@ Hit traverse(const std::vector<std::uint64_t>& nodes, const std::vector<std::uin
       const int axis = node.axis();
       const float split = node.split(), o = org[axis], d = dir[axis];
       const std::uint32_t below = index + 1, above = node.aboveChild();
+      // The child below is the next node, usually in the same cache line; the one above is far
+      // away. Fetching it early measured ~10% faster on random rays (docs/kdtree.md).
+      __builtin_prefetch(&nodes[above]);
       if (d == 0.0f) {
         // Parallel to the plane: the ray stays on its side, or in the plane, where both sides
         // (and the planar triangles put on either) must be seen.
@@ -109,6 +112,9 @@ Hit traverse(const std::vector<std::uint64_t>& nodes, const std::vector<std::uin
     }
 
     const std::uint32_t* ids = indices.data() + node.indexOffset();
+    // The leaf's triangles lie scattered in input order: request them all before the first test.
+    for (std::uint32_t i = 0, n = node.triangleCount(); i < n; ++i)
+      __builtin_prefetch(&tris[ids[i]]);
     for (std::uint32_t i = 0, n = node.triangleCount(); i < n; ++i) {
       float t, u, v;
       const bool found = Test == TriangleTest::Watertight
