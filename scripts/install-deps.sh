@@ -11,6 +11,7 @@ packages=(
   libglfw3-dev libimgui-dev libepoxy-dev
   libembree-dev
   xvfb xauth xdotool imagemagick libgl1-mesa-dri mesa-utils
+  clang libclang-rt-14-dev
 )
 
 missing=()
