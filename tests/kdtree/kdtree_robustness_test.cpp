@@ -2,6 +2,7 @@
 // signed zeros, NaN and infinities; and every triangle must be reachable.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <limits>
 
 #include "kdtree_test_support.h"
@@ -41,6 +42,29 @@ TEST(KdTree, AgreesOnAxisParallelRaysStartingOnSplitPlanes) {
     }
     countFailures(tree, {org, dir}, 0.0f, kInf, failures);
     countFailures(tree, {org, dir}, 0.5f, 3.0f, failures);
+  }
+}
+
+/// Segments that end (or start) within a few ulps of a lattice plane, where the faces lying in the
+/// plane are hit: the split-plane distance must not round the cell holding them out of the
+/// interval.
+TEST(KdTree, AgreesOnSegmentsEndingOnSplitPlanes) {
+  const std::vector<Triangle> tris = latticeCubes(4);
+  const KdTree tree(tris);
+  std::mt19937 rng(36);
+  std::uniform_real_distribution<float> u(-1.0f, 8.0f), n(-1.0f, 1.0f);
+  std::uniform_int_distribution<int> plane(0, 7), ulps(-3, 3);
+  int failures = 0;
+  for (int i = 0; i < 40000; ++i) {
+    const Ray ray{{u(rng), u(rng), u(rng)}, {n(rng), n(rng), n(rng)}};
+    const int axis = i % 3;
+    const double t = (double(plane(rng)) - ray.org[axis]) / ray.dir[axis];
+    if (!(t > 0.0)) continue;
+    float tEnd = static_cast<float>(t);
+    for (int k = ulps(rng); k != 0; k += (k > 0 ? -1 : 1))
+      tEnd = std::nextafter(tEnd, k > 0 ? kInf : 0.0f);
+    countFailures(tree, ray, 0.0f, tEnd, failures);
+    countFailures(tree, ray, tEnd, kInf, failures);
   }
 }
 
