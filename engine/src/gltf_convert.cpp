@@ -5,9 +5,56 @@
 #include <cmath>
 #include <cstring>
 
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/gtc/quaternion.hpp>
+
 #include "kdtrace/error.h"
 
 namespace kdtrace {
+
+glm::mat4 nodeTransform(const std::vector<double>& matrix, const std::vector<double>& translation,
+                        const std::vector<double>& rotation, const std::vector<double>& scale) {
+  glm::mat4 m(1.0f);
+  if (matrix.size() == 16) {
+    for (int c = 0; c < 4; ++c)
+      for (int r = 0; r < 4; ++r) m[c][r] = float(matrix[std::size_t(c * 4 + r)]);
+    return m;
+  }
+  if (translation.size() == 3)
+    m = glm::translate(m, glm::vec3(translation[0], translation[1], translation[2]));
+  if (rotation.size() == 4)
+    m *= glm::mat4_cast(glm::normalize(
+        glm::quat(float(rotation[3]), float(rotation[0]), float(rotation[1]), float(rotation[2]))));
+  if (scale.size() == 3) m = glm::scale(m, glm::vec3(scale[0], scale[1], scale[2]));
+  return m;
+}
+
+Camera cameraAtNode(double yfov, double aspectRatio, const glm::mat4& world) {
+  Camera cam;
+  cam.fovY = float(glm::degrees(yfov));
+  if (aspectRatio > 0.0)
+    cam.height = std::clamp(int(std::lround(cam.width / aspectRatio)), 1, 65536);
+  const glm::mat3 r(world);
+  cam.position = glm::vec3(world[3]);
+  cam.lookAt = cam.position + glm::normalize(r * glm::vec3(0, 0, -1));
+  cam.up = glm::normalize(r * glm::vec3(0, 1, 0));
+  return cam;
+}
+
+Light punctualLightAtNode(const std::string& type, glm::vec3 colour, float intensity,
+                          const glm::mat4& world) {
+  Light l;
+  l.intensity = colour * intensity;
+  if (type == "directional") {
+    l.type = Light::Type::Directional;
+    l.direction = glm::normalize(glm::mat3(world) * glm::vec3(0, 0, -1));
+  } else {
+    l.type = Light::Type::Point;
+    l.position = glm::vec3(world[3]);
+    l.inverseSquare = true;
+  }
+  return l;
+}
 
 Material phongFromPbr(const PbrMaterial& pbr) {
   const float metallic = std::clamp(pbr.metallic, 0.0f, 1.0f);
@@ -33,6 +80,31 @@ float srgbToLinear(float c) {
 }
 
 }  // namespace
+
+std::uint64_t encodedImagePixels(const std::vector<unsigned char>& b) {
+  const auto be16 = [&](std::size_t i) { return std::uint64_t(b[i]) << 8 | b[i + 1]; };
+  const auto le16 = [&](std::size_t i) { return std::uint64_t(b[i + 1]) << 8 | b[i]; };
+  const auto be32 = [&](std::size_t i) { return be16(i) << 16 | be16(i + 2); };
+  const auto le32 = [&](std::size_t i) { return le16(i + 2) << 16 | le16(i); };
+  const std::size_t n = b.size();
+  if (n >= 24 && b[0] == 0x89 && b[1] == 'P' && b[2] == 'N' && b[3] == 'G')
+    return be32(16) * be32(20);
+  if (n >= 26 && b[0] == 'B' && b[1] == 'M') {
+    const std::uint64_t h = le32(22);
+    return le32(18) * (h & 0x80000000u ? (0x100000000ull - h) : h);  // negative: top-down
+  }
+  if (n >= 10 && b[0] == 'G' && b[1] == 'I' && b[2] == 'F') return le16(6) * le16(8);
+  if (n >= 4 && b[0] == 0xFF && b[1] == 0xD8) {
+    // Walk the JPEG segments to the first start-of-frame marker (SOF0-15 but DHT, JPG, DAC).
+    for (std::size_t i = 2; i + 9 < n && b[i] == 0xFF;) {
+      const unsigned marker = b[i + 1];
+      if (marker >= 0xC0 && marker <= 0xCF && marker != 0xC4 && marker != 0xC8 && marker != 0xCC)
+        return be16(i + 5) * be16(i + 7);
+      i += 2 + std::size_t(be16(i + 2));
+    }
+  }
+  return 0;
+}
 
 Texture textureFromPixels(const std::vector<unsigned char>& pixels, int width, int height,
                           int components, int bits, const std::string& where) {

@@ -1,7 +1,8 @@
-// glTF's conventions turned into ours, without tinygltf: PBR metallic-roughness to Phong, and
-// decoded 8/16-bit sRGB pixels to a linear Texture.
+// glTF's conventions turned into ours, without tinygltf: node transforms, cameras, punctual
+// lights, PBR metallic-roughness to Phong, and decoded 8/16-bit sRGB pixels to a linear Texture.
 #pragma once
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -10,6 +11,20 @@
 #include "kdtrace/scene.h"
 
 namespace kdtrace {
+
+/// A node's local transform: its column-major `matrix` when it has 16 entries, else T·R·S from
+/// translation (3), rotation quaternion (x, y, z, w) and scale (3), each optional.
+glm::mat4 nodeTransform(const std::vector<double>& matrix, const std::vector<double>& translation,
+                        const std::vector<double>& rotation, const std::vector<double>& scale);
+
+/// A perspective camera at a node: it looks down the node's -Z with +Y up; yfov in radians; the
+/// image is 640 wide and 640 / aspectRatio high when the aspect ratio is given.
+Camera cameraAtNode(double yfov, double aspectRatio, const glm::mat4& world);
+
+/// KHR_lights_punctual at a node: point lights fall off with distance², spot lights become point
+/// lights (the cone is ignored), directional lights shine down the node's -Z.
+Light punctualLightAtNode(const std::string& type, glm::vec3 colour, float intensity,
+                          const glm::mat4& world);
 
 struct PbrMaterial {
   glm::vec3 baseColor{1.0f};
@@ -25,6 +40,10 @@ struct PbrMaterial {
 /// Rough Surfaces", EGSR 2007), clamped to [1, 4096]. Mirror weight fades with roughness, since a
 /// Whitted mirror is perfectly sharp.
 Material phongFromPbr(const PbrMaterial& pbr);
+
+/// Width × height read from a PNG, JPEG, BMP or GIF header, or 0 for another format: lets a loader
+/// refuse an absurd image before a decoder allocates for it.
+std::uint64_t encodedImagePixels(const std::vector<unsigned char>& bytes);
 
 /// sRGB-encoded 8- or 16-bit pixels (1-4 channels, row 0 at the top) to linear RGB; grey is spread
 /// to RGB and alpha ignored. Throws InputError naming `where` when the buffer does not match.

@@ -57,6 +57,9 @@ bool keepEncodedImage(tinygltf::Image* image, const int, std::string*, std::stri
 
 /// Decodes an embedded image kept by keepEncodedImage through tinygltf's own stb_image loader.
 tinygltf::Image decodeImage(const tinygltf::Image& encoded, int index, const std::string& where) {
+  // 2^28 texels (16384²) is already 3 GiB of linear RGB.
+  if (encodedImagePixels(encoded.image) > (std::uint64_t(1) << 28))
+    throw InputError(where, "images[" + std::to_string(index) + "] is larger than 2^28 pixels");
   tinygltf::Image image = encoded;
   std::string err, warn;
   const std::vector<unsigned char> bytes = encoded.image;
@@ -94,21 +97,7 @@ Texture::Wrap toWrap(int mode) {
 }
 
 glm::mat4 nodeMatrix(const tinygltf::Node& node) {
-  glm::mat4 m(1.0f);
-  if (node.matrix.size() == 16) {
-    for (int c = 0; c < 4; ++c)
-      for (int r = 0; r < 4; ++r) m[c][r] = float(node.matrix[std::size_t(c * 4 + r)]);
-    return m;
-  }
-  if (node.translation.size() == 3)
-    m = glm::translate(m, glm::vec3(node.translation[0], node.translation[1], node.translation[2]));
-  if (node.rotation.size() == 4)
-    m *=
-        glm::mat4_cast(glm::normalize(glm::quat(float(node.rotation[3]), float(node.rotation[0]),
-                                                float(node.rotation[1]), float(node.rotation[2]))));
-  if (node.scale.size() == 3)
-    m = glm::scale(m, glm::vec3(node.scale[0], node.scale[1], node.scale[2]));
-  return m;
+  return nodeTransform(node.matrix, node.translation, node.rotation, node.scale);
 }
 
 /// A checked view of an accessor's elements: every offset it can produce lies inside its buffer.
@@ -406,23 +395,13 @@ class Importer {
       fail("camera index " + std::to_string(index) + " out of range");
     const tinygltf::Camera& c = model_.cameras[std::size_t(index)];
     if (c.type != "perspective") return;  // orthographic: keep looking
-    Camera cam;
-    cam.fovY = float(glm::degrees(c.perspective.yfov));
+    const Camera cam = cameraAtNode(c.perspective.yfov, c.perspective.aspectRatio, world);
     if (!(cam.fovY > 0.0f && cam.fovY < 180.0f))
       fail("cameras[" + std::to_string(index) + "]: yfov must be in (0, pi)");
-    if (c.perspective.aspectRatio > 0.0)
-      cam.height = std::clamp(int(std::lround(cam.width / c.perspective.aspectRatio)), 1, 65536);
-    // A glTF camera looks down its local -Z with +Y up.
-    const glm::mat3 r(world);
-    cam.position = glm::vec3(world[3]);
-    cam.lookAt = cam.position + glm::normalize(r * glm::vec3(0, 0, -1));
-    cam.up = glm::normalize(r * glm::vec3(0, 1, 0));
     scene_.camera = cam;
     cameraFound_ = true;
   }
 
-  /// KHR_lights_punctual: point lights fall off with distance², spot lights become point lights
-  /// (no cone), directional lights shine down their node's -Z.
   void addLight(const tinygltf::Node& node, const glm::mat4& world) {
     const auto ext = node.extensions.find("KHR_lights_punctual");
     if (ext == node.extensions.end() || !ext->second.Has("light")) return;
@@ -430,18 +409,12 @@ class Importer {
     if (index < 0 || std::size_t(index) >= model_.lights.size())
       fail("KHR_lights_punctual light " + std::to_string(index) + " out of range");
     const tinygltf::Light& g = model_.lights[std::size_t(index)];
-    Light l;
     const glm::vec3 colour =
         g.color.size() == 3 ? glm::vec3(g.color[0], g.color[1], g.color[2]) : glm::vec3(1.0f);
-    l.intensity = colour * float(g.intensity);
-    if (g.type == "directional") {
-      l.type = Light::Type::Directional;
-      l.direction = glm::normalize(glm::mat3(world) * glm::vec3(0, 0, -1));
-    } else {
-      l.type = Light::Type::Point;
-      l.position = glm::vec3(world[3]);
-      l.inverseSquare = true;
-    }
+    const Light l = punctualLightAtNode(g.type, colour, float(g.intensity), world);
+    for (int c = 0; c < 3; ++c)
+      if (!(l.intensity[c] >= 0.0f && std::isfinite(l.intensity[c])))
+        fail("KHR_lights_punctual light " + std::to_string(index) + ": negative or non-finite");
     scene_.lights.push_back(l);
   }
 

@@ -17,9 +17,25 @@ namespace {
 
 namespace fs = std::filesystem;
 
+/// An OBJ may only name MTL files inside its folder, and only regular ones (tinyobjloader would
+/// open any path, and block on a FIFO).
+void checkMtllib(const fs::path& file, std::istringstream& words, std::size_t lineNo) {
+  std::string name;
+  while (words >> name) {
+    const std::string where = "line " + std::to_string(lineNo) + ": mtllib \"" + name + "\" ";
+    if (const std::string why = outsideFolder(file.parent_path(), name); !why.empty())
+      throw InputError(file.string(), where + why + ": refused");
+    const fs::path mtl = file.parent_path() / name;
+    std::error_code ec;
+    if (fs::exists(mtl, ec) && !fs::is_regular_file(mtl, ec))
+      throw InputError(file.string(), where + "is not a regular file");
+  }
+}
+
 /// tinyobjloader reads "nan", "inf" and garbage as 0 without a word, so vertex lines are checked
-/// here first: every coordinate must parse completely as a finite number.
-void checkVertexLines(const fs::path& file) {
+/// here first: every coordinate must parse completely as a finite number. mtllib lines are checked
+/// by checkMtllib.
+void checkLines(const fs::path& file) {
   std::ifstream in(file, std::ios::binary);
   if (!in) throw InputError(file.string(), "cannot open file");
   std::string line;
@@ -27,6 +43,7 @@ void checkVertexLines(const fs::path& file) {
     std::istringstream words(line);
     std::string tag, word;
     words >> tag;
+    if (tag == "mtllib") checkMtllib(file, words, lineNo);
     if (tag != "v" && tag != "vn" && tag != "vt") continue;
     int count = 0;
     while (words >> word) {
@@ -64,6 +81,9 @@ Material toMaterial(Scene& scene, const tinyobj::material_t& m, const fs::path& 
   if (m.dissolve < 1.0f) out.kt = glm::vec3(1.0f - std::clamp(float(m.dissolve), 0.0f, 1.0f));
   if (m.illum == 3 || m.illum == 5 || m.illum == 7) out.kr = out.ks;
   if (!m.diffuse_texname.empty()) {
+    if (const std::string why = outsideFolder(folder, m.diffuse_texname); !why.empty())
+      throw InputError(where, "material \"" + m.name + "\" map_Kd \"" + m.diffuse_texname + "\" " +
+                                  why + ": refused");
     try {
       out.diffuseTexture = addTextureFile(scene, folder / m.diffuse_texname);
     } catch (const InputError& e) {
@@ -146,7 +166,8 @@ class MeshBuilder {
 }  // namespace
 
 void appendObj(Scene& scene, const fs::path& file, const MeshImport& import) {
-  checkVertexLines(file);
+  requireRegularFile(file);
+  checkLines(file);
   tinyobj::ObjReaderConfig config;
   config.triangulate = false;  // fan-triangulated below, so that ids follow the faces
   config.vertex_color = false;

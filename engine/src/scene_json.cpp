@@ -350,7 +350,7 @@ Scene loadJsonScene(const fs::path& file, const LoadOptions& options) {
   const fs::path folder = file.parent_path();
   Scene scene;
   scene.source = file;
-  scene.camera = readCamera(r, r.required(root, "camera", "scene"));
+
   if (const json* a = find(root, "ambient")) scene.ambient = r.colour(*a, "ambient");
   if (const json* b = find(root, "background")) scene.background = r.colour(*b, "background");
   if (const json* lights = find(root, "lights")) {
@@ -365,6 +365,9 @@ Scene loadJsonScene(const fs::path& file, const LoadOptions& options) {
   for (std::size_t i = 0; i < objects.size(); ++i)
     readObject(r, scene, objects[i], "objects[" + std::to_string(i) + "]", materials, folder,
                options);
+  // Without a camera the scene is framed, as an OBJ or glTF file without one would be.
+  const json* camera = find(root, "camera");
+  scene.camera = camera ? readCamera(r, *camera) : framingCamera(scene);
   return scene;
 }
 

@@ -7,6 +7,7 @@
 #include "kdtrace/error.h"
 #include "mesh_file.h"
 #include "obj_loader.h"
+#include "scene_assembly.h"
 #include "scene_json.h"
 
 namespace kdtrace {
@@ -21,6 +22,7 @@ std::string lowerExtension(const fs::path& file) {
 }
 
 void appendMeshFile(Scene& scene, const fs::path& file, const MeshImport& import) {
+  requireRegularFile(file);
   const std::string ext = lowerExtension(file);
   if (ext == ".obj") return appendObj(scene, file, import);
   if (ext == ".gltf" || ext == ".glb") return appendGltf(scene, file, import);
@@ -29,7 +31,7 @@ void appendMeshFile(Scene& scene, const fs::path& file, const MeshImport& import
 }
 
 Scene loadScene(const fs::path& path, const LoadOptions& options) {
-  if (!fs::is_regular_file(path)) throw InputError(path.string(), "no such file");
+  requireRegularFile(path);
   const std::string ext = lowerExtension(path);
   if (ext == ".json") return loadJsonScene(path, options);
   if (ext == ".obj") return loadObjScene(path, options);

@@ -289,6 +289,23 @@ TEST(LoaderGltf, EmbeddedImageIsDecodedFromSrgbToLinear) {
   EXPECT_EQ(t.wrapT, Texture::Wrap::MirroredRepeat);
 }
 
+TEST(LoaderGltf, EmbeddedImageClaimingAbsurdSizeIsRefusedBeforeDecoding) {
+  // A BMP header claiming 40000 x 40000 (4.8 GB decoded) with no pixels behind it.
+  std::vector<unsigned char> bmp = {'B', 'M'};
+  append<std::uint32_t>(bmp, {62, 0, 54, 40});
+  append<std::int32_t>(bmp, {40000, 40000});
+  append<std::uint16_t>(bmp, {1, 24});
+  append<std::uint32_t>(bmp, {0, 8, 2835, 2835, 0, 0});
+  const std::string extra =
+      R"(, "materials": [{"pbrMetallicRoughness": {"baseColorTexture": {"index": 0}}}],
+         "textures": [{"source": 0}], "images": [{"uri": "data:image/bmp;base64,)" +
+      base64(bmp) + R"("}])";
+  ScratchDir dir;
+  expectInputError(
+      dir.write("big.gltf", triangleGltf(R"([{"mesh": 0}])", extra, "", 3, R"(, "material": 0)")),
+      {"images[0]", "2^28 pixels"});
+}
+
 TEST(LoaderGltf, MeshReferencedFromJsonTakesTheObjectsMaterialAndTransform) {
   ScratchDir dir;
   dir.write("tri.gltf", triangleGltf());

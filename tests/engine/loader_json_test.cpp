@@ -164,7 +164,7 @@ INSTANTIATE_TEST_SUITE_P(
             R"({"camera": {"position": [0,0,5], "look_at": [0,0,0], "fov_y": 45, "height": 70000}, )" OBJ
             "}",
             {"camera.height"}},
-        BadScene{"missingCamera", "{" OBJ "}", {"missing required key \"camera\""}},
+        BadScene{"missingObjects", "{" CAM "}", {"missing required key \"objects\""}},
         BadScene{"missingFov",
                  R"({"camera": {"position": [0,0,5], "look_at": [0,0,0]}, )" OBJ "}",
                  {"camera", "\"fov_y\""}},
@@ -227,6 +227,14 @@ INSTANTIATE_TEST_SUITE_P(
     [](const ::testing::TestParamInfo<BadScene>& info) { return std::string(info.param.name); });
 #undef CAM
 #undef OBJ
+
+TEST(LoaderJson, SceneWithoutCameraIsFramed) {
+  ScratchDir dir;
+  const Scene s = loadScene(dir.write(
+      "scene.json", R"({"objects": [{"shape": "box", "transform": {"translate": [10, 0, 0]}}]})"));
+  EXPECT_NEAR(s.camera.lookAt.x, 10.0f, 1e-5f) << "looks at the box's centre";
+  EXPECT_GT(glm::length(s.camera.position - s.camera.lookAt), 0.87f) << "outside the box";
+}
 
 TEST(LoaderJson, MissingFileIsAnInputErrorNamingIt) {
   ScratchDir dir;
