@@ -150,6 +150,11 @@ if [ -n "${KDTRACE_E2E_SCREENSHOTS:-}" ]; then
   sleep 0.3
   import -window "$wid" "$out/viewer-compare-difference.png"
   quit_viewer
+  start_viewer "$scene" --width 960 --height 640 --threads 2 --spp 16
+  key x
+  sleep 2
+  import -window "$wid" "$out/viewer-tracing.png"
+  quit_viewer
   note "screenshots in $out"
 fi
 

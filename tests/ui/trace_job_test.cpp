@@ -1,6 +1,7 @@
 #include "trace_job.h"
 
 #include <chrono>
+#include <memory>
 #include <thread>
 #include <vector>
 
@@ -81,42 +82,48 @@ TEST(TraceJob, DeliversEveryPixelOnceAsTilesMatchingTheFinalImage) {
   EXPECT_GE(p.rays, 100u * 70u);
 }
 
-TEST(TraceJob, CancelStopsABigTraceQuickly) {
-  const Scene scene = quadScene();
-  const SceneGeometry geometry(scene);
+/// 1024² pixels at 16 spp in 16² tiles: 4096 tiles, far more work than a cancel may take.
+RenderSettings bigTrace() {
   RenderSettings settings;
-  settings.width = 2048;
-  settings.height = 2048;
-  settings.spp = 16;  // a minute of work on two cores: far more than a cancel may take
+  settings.width = 1024;
+  settings.height = 1024;
+  settings.spp = 16;
   settings.tileSize = 16;
   settings.threads = 2;
-  TraceJob job(scene, geometry, settings);
+  return settings;
+}
+
+/// Waits for the first finished tile and returns the seconds it took, the scale of one tile's
+/// work on this machine (sanitizers and load make it vary a lot).
+double secondsToFirstTile(const TraceJob& job) {
   while (job.progress().tilesDone == 0 && !job.finished())
     std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  return job.progress().seconds;
+}
+
+// A cancel waits for the tiles in flight only: a few tiles' time, not the whole image's.
+TEST(TraceJob, CancelStopsABigTraceWithinAFewTiles) {
+  const Scene scene = quadScene();
+  const SceneGeometry geometry(scene);
+  TraceJob job(scene, geometry, bigTrace());
+  const double tile = secondsToFirstTile(job);
   const double cancelSeconds = secondsOf([&] { job.cancel(); });
-  // A cancel waits for the tiles in flight only; the bound leaves room for a loaded machine.
-  EXPECT_LT(cancelSeconds, 1.0);
+  EXPECT_LT(cancelSeconds, 0.5 + 4.0 * tile) << "first tile after " << tile << " s";
   ASSERT_TRUE(job.finished());
   EXPECT_FALSE(job.completed());
   ASSERT_NE(job.result(), nullptr) << job.error();
   EXPECT_TRUE(job.result()->cancelled);
-  EXPECT_LT(job.progress().tilesDone, job.progress().tilesTotal);
+  EXPECT_LT(job.progress().tilesDone, job.progress().tilesTotal / 10);
 }
 
-TEST(TraceJob, DestroyingARunningJobJoinsPromptly) {
+TEST(TraceJob, DestroyingARunningJobJoinsWithinAFewTiles) {
   const Scene scene = quadScene();
   const SceneGeometry geometry(scene);
-  RenderSettings settings;
-  settings.width = 2048;
-  settings.height = 2048;
-  settings.spp = 16;
-  settings.tileSize = 16;
-  settings.threads = 2;
-  const double seconds = secondsOf([&] {
-    TraceJob job(scene, geometry, settings);
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  });
-  EXPECT_LT(seconds, 1.0 + 0.02);
+  auto job = std::make_unique<TraceJob>(scene, geometry, bigTrace());
+  const double tile = secondsToFirstTile(*job);
+  ASSERT_FALSE(job->finished());
+  const double seconds = secondsOf([&] { job.reset(); });
+  EXPECT_LT(seconds, 0.5 + 4.0 * tile) << "first tile after " << tile << " s";
 }
 
 TEST(TraceJob, RendererErrorIsReportedNotThrown) {
