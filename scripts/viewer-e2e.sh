@@ -121,7 +121,28 @@ for flat in "$diffuse" "$project/tests/data/ui/textured_sphere.json"; do
   done
 done
 
-# 3. Closing the window during a long trace exits quickly and cleanly.
+# 3. A panel edit in ray-trace mode restarts the trace with the new value: a click on the left end
+#    of the "recursion depth" slider (its place in the panel's fixed layout at 640x480) sets depth
+#    0, and the new trace must equal `kdtrace render --depth 0`.
+rm -f "$work/traced.png"
+start_viewer "$scene" --width 640 --height 480 --threads 2 --screenshot-on-trace-done "$work/traced.png"
+key x
+wait_file "$work/traced.png"
+mv "$work/traced.png" "$work/traced-depth5.png"
+sleep 0.2
+xdotool mousemove --window "$wid" 20 192 sleep 0.1 click 1
+wait_file "$work/traced.png"
+sleep 0.2
+quit_viewer
+"$cli" render "$scene" --width 640 --height 480 --depth 0 --threads 2 -o "$work/cli-depth0.png" \
+  >/dev/null 2>&1 || fail "kdtrace render --depth 0 failed"
+p=$(psnr "$work/traced.png" "$work/cli-depth0.png")
+q=$(psnr "$work/traced.png" "$work/traced-depth5.png")
+note "after the depth edit: PSNR to kdtrace render --depth 0 $p dB, to the depth-5 trace $q dB"
+at_least "$p" 40 || fail "the edit did not restart the trace with depth 0"
+at_least "$q" 60 && fail "the restarted trace did not change"
+
+# 4. Closing the window during a long trace exits quickly and cleanly.
 start_viewer "$scene" --width 640 --height 480 --spp 64 --threads 2 --no-panel
 key x
 sleep 0.5
@@ -129,7 +150,7 @@ quit_viewer
 note "Esc during a trace: the viewer exited in $quit_seconds s"
 awk -v t="$quit_seconds" 'BEGIN { exit !(t < 3) }' || fail "closing during a trace took $quit_seconds s"
 
-# 4. A scene error is a message on stderr and exit code 2.
+# 5. A scene error is a message on stderr and exit code 2.
 rc=0
 "$view" "$work/missing.json" 2>"$work/err.txt" || rc=$?
 [ "$rc" -eq 2 ] && grep -q "missing.json" "$work/err.txt" || fail "bad scene: exit $rc"
