@@ -18,7 +18,7 @@ struct Config {
   /// decision compares costs in the same units). Wald & Havran use K_T : K_I = 15 : 20, pbrt-v3
   /// 1 : 80; both give trees that keep splitting the cells around mesh vertices to the depth
   /// limit (8.6 nodes and 5.7 leaf references per triangle on 15 bunnies). Here a node visit is
-  /// mostly a cache miss, and 3 : 1 measured as fast on the bunny and the 1M-triangle grid
+  /// mostly a cache miss; 3 : 1 traced as fast as those or faster on the bunny and the 1M grid
   /// (bench/kdtree_bench.cpp, docs/kdtree.md) at 1.4 nodes and 2.5 references per triangle,
   /// which keeps the tree within 64 bytes per triangle.
   float traversalCost = 3.0f;
