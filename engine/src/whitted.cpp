@@ -52,6 +52,11 @@ glm::vec3 WhittedIntegrator::shade(const SurfaceHit& hit, glm::vec3 dir, int dep
   glm::vec3 colour = scene_.ambient * m.ka * texture + directLight(hit, n, -dir, kd, counts);
   if (depth >= maxDepth_) return colour;
 
+  // Interpolated normals can send a reflected or refracted ray to the wrong side of the actual
+  // triangle near silhouettes, where it would be trapped inside the object; there the geometric
+  // normal decides instead.
+  const glm::vec3 ng =
+      glm::dot(hit.geometricNormal, dir) > 0.0f ? -hit.geometricNormal : hit.geometricNormal;
   glm::vec3 reflectWeight = m.kr;
   if (anyPositive(m.kt)) {
     // Entering or leaving is a property of the triangle's orientation, not of the interpolated
@@ -59,7 +64,10 @@ glm::vec3 WhittedIntegrator::shade(const SurfaceHit& hit, glm::vec3 dir, int dep
     const bool entering = glm::dot(dir, hit.geometricNormal) < 0.0f;
     const float eta = entering ? 1.0f / m.ior : m.ior;
     glm::vec3 refracted;
-    if (refractDirection(dir, n, eta, refracted)) {
+    bool through = refractDirection(dir, n, eta, refracted);
+    if (through && glm::dot(refracted, ng) >= 0.0f)
+      through = refractDirection(dir, ng, eta, refracted);
+    if (through) {
       ++counts.refraction;
       colour += m.kt * spawn(hit, refracted, depth, counts);
     } else {
@@ -68,7 +76,9 @@ glm::vec3 WhittedIntegrator::shade(const SurfaceHit& hit, glm::vec3 dir, int dep
   }
   if (anyPositive(reflectWeight)) {
     ++counts.reflection;
-    colour += reflectWeight * spawn(hit, reflectDirection(dir, n), depth, counts);
+    glm::vec3 reflected = reflectDirection(dir, n);
+    if (glm::dot(reflected, ng) <= 0.0f) reflected = reflectDirection(dir, ng);
+    colour += reflectWeight * spawn(hit, reflected, depth, counts);
   }
   return colour;
 }
