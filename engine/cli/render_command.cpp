@@ -1,9 +1,13 @@
+#include <unistd.h>
+
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <string>
 #include <thread>
 
 #include "commands.h"
+#include "interrupt.h"
 #include "kdtrace/error.h"
 #include "kdtrace/image_io.h"
 #include "kdtrace/render.h"
@@ -19,6 +23,7 @@ struct RenderArgs {
   std::string output = "kdtrace.png";
   RenderSettings settings;
   AcceleratorChoice accel;
+  bool savePartial = false;
 };
 
 void checkOutputPath(const std::filesystem::path& out) {
@@ -28,6 +33,23 @@ void checkOutputPath(const std::filesystem::path& out) {
   const std::filesystem::path dir = out.parent_path();
   if (!dir.empty() && !std::filesystem::is_directory(dir))
     throw InputError(out.string(), "folder '" + dir.string() + "' does not exist");
+}
+
+/// Refuses, before anything is allocated, an image whose buffers would not fit in this machine's
+/// physical memory: 12 bytes/pixel of RGB, 3 (PNG) or 12 (EXR) more while writing, and with AOVs
+/// 20 bytes/pixel more plus the 32-byte interleaved EXR pixel written out.
+void checkImageMemory(int width, int height, bool aovs, bool exr) {
+  const double pixels = double(width) * double(height);
+  const double needed = pixels * (12.0 + (exr ? 12.0 : 3.0) + (aovs ? 52.0 : 0.0));
+  const double physical = double(::sysconf(_SC_PHYS_PAGES)) * double(::sysconf(_SC_PAGE_SIZE));
+  if (physical > 0 && needed > physical) {
+    char message[160];
+    std::snprintf(message, sizeof message,
+                  "a %dx%d image%s needs %.1f GiB, more than this machine's %.1f GiB of memory",
+                  width, height, aovs ? " with AOVs" : "", needed / (1 << 30),
+                  physical / (1 << 30));
+    throw InputError("--width/--height", message);
+  }
 }
 
 void printSummary(const Scene& scene, const SceneGeometry& geometry, const RenderResult& result,
@@ -49,29 +71,59 @@ void printSummary(const Scene& scene, const SceneGeometry& geometry, const Rende
   std::printf("wrote %s\n", output.c_str());
 }
 
+/// Ctrl-C: without --save-partial nothing is written; with it the finished tiles are (the rest
+/// black). Either way the exit code is 130.
+int finishInterrupted(const RenderArgs& args, RenderResult& result, const FinishedTiles& tiles) {
+  if (!args.savePartial) {
+    std::fprintf(stderr, "kdtrace: interrupted, no output written (--save-partial keeps tiles)\n");
+    return kInterruptedExitCode;
+  }
+  tiles.keepOnly(result.image);
+  const AbortCleanup cleanup(args.output);
+  writeImage(args.output, result.image);
+  std::fprintf(stderr, "kdtrace: interrupted, wrote the %zu finished tiles to %s\n", tiles.count(),
+               args.output.c_str());
+  return kInterruptedExitCode;
+}
+
 int runRender(const RenderArgs& args) {
+  InterruptScope interrupt;
   const std::filesystem::path out = args.output;
   checkOutputPath(out);
+  const bool exr = out.extension() == ".exr";
+  RenderSettings settings = args.settings;
+  settings.aovs = settings.aovs && exr;
+  if (settings.width > 0 && settings.height > 0)
+    checkImageMemory(settings.width, settings.height, settings.aovs, exr);
   const std::filesystem::path scenePath =
       args.scene.empty() ? defaultScenePath() : std::filesystem::path(args.scene);
   const Scene scene = loadScene(scenePath);
+  checkImageMemory(settings.width > 0 ? settings.width : scene.camera.width,
+                   settings.height > 0 ? settings.height : scene.camera.height, settings.aovs, exr);
   const SceneGeometry geometry(scene, args.accel.options(args.settings.threads));
 
-  RenderSettings settings = args.settings;
-  settings.aovs = settings.aovs && out.extension() == ".exr";
+  FinishedTiles tiles;
   Progress progress;
   RenderControl control;
+  control.cancel = &interrupt.flag();
+  control.tileDone = [&tiles](const TileRect& rect) { tiles.add(rect); };
   control.progress = [&progress](int done, int total, std::uint64_t rays) {
     progress.update(done, total, rays);
   };
-  const RenderResult result = render(scene, geometry, settings, control);
+  interrupt.renderStarts();
+  RenderResult result = render(scene, geometry, settings, control);
   progress.finish();
-  writeImage(out, result.image);
+  if (result.cancelled) return finishInterrupted(args, result, tiles);
+  {
+    const AbortCleanup cleanup(out);
+    writeImage(out, result.image);
+  }
 
   const int threads = settings.threads > 0 ? settings.threads
                                            : static_cast<int>(std::thread::hardware_concurrency());
   printSummary(scene, geometry, result, threads, out.string());
-  return 0;
+  // A Ctrl-C that came after the last tile did not stop the (complete) image from being written.
+  return interrupt.interrupted() ? kInterruptedExitCode : 0;
 }
 
 }  // namespace
@@ -88,7 +140,12 @@ void addRenderCommand(CLI::App& app) {
   addAcceleratorOptions(*cmd, args->accel);
   cmd->add_flag("--aovs", args->settings.aovs,
                 "Add depth, normal and triangle-id channels (EXR output only)");
-  cmd->callback([args] { runRender(*args); });
+  cmd->add_flag("--save-partial", args->savePartial,
+                "On Ctrl-C, write the finished tiles (the rest black) instead of nothing");
+  cmd->callback([args] {
+    // main() knows only exit codes 0, 1 and 2; an interrupted render ends here with 130.
+    if (const int code = runRender(*args); code != 0) std::exit(code);
+  });
 }
 
 }  // namespace kdtrace::cli
