@@ -1,6 +1,6 @@
 // The kd-tree agrees with brute force on real meshes, loaded through the scene loader with their
 // degenerate triangles kept (so ids are the file's order). Brute force costs rays × triangles, so
-// the bunny (69k triangles) gets 1.5·10^3 rays and the smaller meshes 5·10^3.
+// the bunny (69k triangles) gets 1.5·10^3 rays and the smaller meshes 10^4.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -27,13 +27,14 @@ void expectAgreementOnMesh(const char* relative, int rays, std::uint32_t seed) {
   const std::vector<kdt::Triangle> tris = flatten(loadScene(path, {.keepDegenerate = true}));
   ASSERT_FALSE(tris.empty()) << path;
   const kdt::KdTree tree(tris);
+  const kdt::testing::Reference reference(tris);
   kdt::testing::RayGenerator gen(tris, tree.bounds(), seed);
   int failures = 0;
   for (int i = 0; i < rays && failures < 5; ++i) {
     kdt::Ray ray;
     float tMin, tMax;
     gen.next(ray, tMin, tMax);
-    const std::string problem = kdt::testing::compare(tree, ray, tMin, tMax);
+    const std::string problem = kdt::testing::compare(tree, reference, ray, tMin, tMax);
     if (!problem.empty()) {
       ++failures;
       ADD_FAILURE() << path.filename() << " ray " << i << " (seed " << seed << "): " << problem;
@@ -46,15 +47,15 @@ TEST(KdTreeMeshes, MatchesBruteForceOnTheBunny) {
 }
 
 TEST(KdTreeMeshes, MatchesBruteForceOnTheTeapot) {
-  expectAgreementOnMesh("meshes/teapot.obj", 5000, 52);
+  expectAgreementOnMesh("meshes/teapot.obj", 10000, 52);
 }
 
 TEST(KdTreeMeshes, MatchesBruteForceOnTheCow) {
-  expectAgreementOnMesh("meshes/cow.obj", 5000, 53);
+  expectAgreementOnMesh("meshes/cow.obj", 10000, 53);
 }
 
 TEST(KdTreeMeshes, MatchesBruteForceOnTheFandisk) {
-  expectAgreementOnMesh("meshes/fandisk.obj", 5000, 54);
+  expectAgreementOnMesh("meshes/fandisk.obj", 10000, 54);
 }
 
 }  // namespace

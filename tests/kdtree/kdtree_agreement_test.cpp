@@ -16,13 +16,14 @@ void expectAgreement(const std::vector<Triangle>& tris, std::uint32_t seed,
   Config config;
   config.triangleTest = test;
   const KdTree tree(tris, config);
+  const Reference reference(tris);
   RayGenerator rays(tris, tree.bounds(), seed);
   int failures = 0;
   for (int i = 0; i < kRays && failures < 5; ++i) {
     Ray ray;
     float tMin, tMax;
     rays.next(ray, tMin, tMax);
-    const std::string problem = compare(tree, ray, tMin, tMax, test);
+    const std::string problem = compare(tree, reference, ray, tMin, tMax, test);
     if (!problem.empty()) {
       ++failures;
       ADD_FAILURE() << "ray " << i << " (seed " << seed << "): " << problem;

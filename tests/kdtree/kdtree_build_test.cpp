@@ -60,12 +60,13 @@ TEST(KdTree, MaxDepthZeroGivesOneLeafThatStillAnswers) {
   c.maxDepth = 0;
   const KdTree tree(tris, c);
   EXPECT_EQ(tree.stats().nodes, 1u);
+  const Reference reference(tris);
   RayGenerator rays(tris, tree.bounds(), 45);
   for (int i = 0; i < 2000; ++i) {
     Ray r;
     float t0, t1;
     rays.next(r, t0, t1);
-    const std::string problem = compare(tree, r, t0, t1);
+    const std::string problem = compare(tree, reference, r, t0, t1);
     ASSERT_TRUE(problem.empty()) << problem;
   }
 }

@@ -13,8 +13,9 @@ namespace {
 constexpr float kInf = std::numeric_limits<float>::infinity();
 constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
 
-int countFailures(const KdTree& tree, const Ray& ray, float tMin, float tMax, int& failures) {
-  const std::string problem = compare(tree, ray, tMin, tMax);
+int countFailures(const KdTree& tree, const Reference& reference, const Ray& ray, float tMin,
+                  float tMax, int& failures) {
+  const std::string problem = compare(tree, reference, ray, tMin, tMax);
   if (!problem.empty() && ++failures <= 5) ADD_FAILURE() << problem;
   return failures;
 }
@@ -25,6 +26,7 @@ int countFailures(const KdTree& tree, const Ray& ray, float tMin, float tMax, in
 TEST(KdTree, AgreesOnAxisParallelRaysStartingOnSplitPlanes) {
   const std::vector<Triangle> tris = latticeCubes(4);
   const KdTree tree(tris);
+  const Reference reference(tris);
   std::mt19937 rng(31);
   std::uniform_int_distribution<int> cell(-1, 8);
   std::uniform_real_distribution<float> u(-1.0f, 1.0f);
@@ -40,8 +42,8 @@ TEST(KdTree, AgreesOnAxisParallelRaysStartingOnSplitPlanes) {
       dir = {u(rng), u(rng), u(rng)};
       dir[axis] = (i & 4) ? -0.0f : 0.0f;
     }
-    countFailures(tree, {org, dir}, 0.0f, kInf, failures);
-    countFailures(tree, {org, dir}, 0.5f, 3.0f, failures);
+    countFailures(tree, reference, {org, dir}, 0.0f, kInf, failures);
+    countFailures(tree, reference, {org, dir}, 0.5f, 3.0f, failures);
   }
 }
 
@@ -51,6 +53,7 @@ TEST(KdTree, AgreesOnAxisParallelRaysStartingOnSplitPlanes) {
 TEST(KdTree, AgreesOnSegmentsEndingOnSplitPlanes) {
   const std::vector<Triangle> tris = latticeCubes(4);
   const KdTree tree(tris);
+  const Reference reference(tris);
   std::mt19937 rng(36);
   std::uniform_real_distribution<float> u(-1.0f, 8.0f), n(-1.0f, 1.0f);
   std::uniform_int_distribution<int> plane(0, 7), ulps(-3, 3);
@@ -63,8 +66,8 @@ TEST(KdTree, AgreesOnSegmentsEndingOnSplitPlanes) {
     float tEnd = static_cast<float>(t);
     for (int k = ulps(rng); k != 0; k += (k > 0 ? -1 : 1))
       tEnd = std::nextafter(tEnd, k > 0 ? kInf : 0.0f);
-    countFailures(tree, ray, 0.0f, tEnd, failures);
-    countFailures(tree, ray, tEnd, kInf, failures);
+    countFailures(tree, reference, ray, 0.0f, tEnd, failures);
+    countFailures(tree, reference, ray, tEnd, kInf, failures);
   }
 }
 
@@ -73,13 +76,14 @@ TEST(KdTree, AgreesOnRaysInsideTheSceneOfCoplanarTriangles) {
   std::vector<Triangle> tris = randomSoup(200, {{0, 0, 0}, {1, 1, 1}}, 0.1f, 32);
   for (Triangle& t : tris) t.v0.z = t.v1.z = t.v2.z = 0.5f;
   const KdTree tree(tris);
+  const Reference reference(tris);
   std::mt19937 rng(33);
   std::uniform_real_distribution<float> u(-0.2f, 1.2f);
   int failures = 0;
   for (int i = 0; i < 20000; ++i) {
     const Vec3 org{u(rng), u(rng), (i % 3 == 0) ? 0.5f : u(rng)};
     Vec3 dir{u(rng) - 0.5f, u(rng) - 0.5f, (i % 3 == 0) ? ((i & 1) ? -0.0f : 0.0f) : u(rng) - 0.5f};
-    countFailures(tree, {org, dir}, 0.0f, kInf, failures);
+    countFailures(tree, reference, {org, dir}, 0.0f, kInf, failures);
   }
 }
 

@@ -28,35 +28,52 @@ inline std::string str(const Ray& r, float tMin, float tMax) {
   return s.str();
 }
 
-/// Tests every usable triangle: the answer the tree must reproduce.
+/// Tests every usable triangle: the answer the tree must reproduce. Which triangles are usable is
+/// worked out once, not per ray.
+class Reference {
+ public:
+  explicit Reference(const std::vector<Triangle>& tris) : tris_(tris), usable_(tris.size()) {
+    for (std::size_t i = 0; i < tris.size(); ++i) usable_[i] = !isDegenerate(tris[i]);
+  }
+
+  Hit intersect(const Ray& ray, float tMin, float tMax,
+                TriangleTest test = TriangleTest::Watertight) const {
+    Hit hit;
+    const bool finiteRay = std::isfinite(ray.org.x) && std::isfinite(ray.org.y) &&
+                           std::isfinite(ray.org.z) && std::isfinite(ray.dir.x) &&
+                           std::isfinite(ray.dir.y) && std::isfinite(ray.dir.z);
+    if (!finiteRay || !(tMin <= tMax)) return hit;
+    if (ray.dir.x == 0.0f && ray.dir.y == 0.0f && ray.dir.z == 0.0f) return hit;
+    const WatertightRay wr(ray);
+    for (std::uint32_t i = 0; i < tris_.size(); ++i) {
+      if (!usable_[i]) continue;
+      float t, u, v;
+      const bool found = test == TriangleTest::Watertight
+                             ? intersectWatertight(wr, tris_[i], tMin, tMax, t, u, v)
+                             : intersectMollerTrumbore(ray, tris_[i], tMin, tMax, t, u, v);
+      if (found) {
+        tMax = t;
+        hit = {t, u, v, i};
+      }
+    }
+    return hit;
+  }
+
+ private:
+  const std::vector<Triangle>& tris_;
+  std::vector<bool> usable_;
+};
+
 inline Hit bruteForce(const std::vector<Triangle>& tris, const Ray& ray, float tMin, float tMax,
                       TriangleTest test = TriangleTest::Watertight) {
-  Hit hit;
-  const bool finiteRay = std::isfinite(ray.org.x) && std::isfinite(ray.org.y) &&
-                         std::isfinite(ray.org.z) && std::isfinite(ray.dir.x) &&
-                         std::isfinite(ray.dir.y) && std::isfinite(ray.dir.z);
-  if (!finiteRay || !(tMin <= tMax)) return hit;
-  if (ray.dir.x == 0.0f && ray.dir.y == 0.0f && ray.dir.z == 0.0f) return hit;
-  const WatertightRay wr(ray);
-  for (std::uint32_t i = 0; i < tris.size(); ++i) {
-    if (isDegenerate(tris[i])) continue;
-    float t, u, v;
-    const bool found = test == TriangleTest::Watertight
-                           ? intersectWatertight(wr, tris[i], tMin, tMax, t, u, v)
-                           : intersectMollerTrumbore(ray, tris[i], tMin, tMax, t, u, v);
-    if (found) {
-      tMax = t;
-      hit = {t, u, v, i};
-    }
-  }
-  return hit;
+  return Reference(tris).intersect(ray, tMin, tMax, test);
 }
 
 /// Empty when the tree's answer agrees with brute force (same t within 1e-6 relative, and the
 /// same triangle or one hit at that t); otherwise what differs.
-inline std::string compare(const KdTree& tree, const Ray& ray, float tMin, float tMax,
-                           TriangleTest test = TriangleTest::Watertight) {
-  const Hit want = bruteForce(tree.triangles(), ray, tMin, tMax, test);
+inline std::string compare(const KdTree& tree, const Reference& reference, const Ray& ray,
+                           float tMin, float tMax, TriangleTest test = TriangleTest::Watertight) {
+  const Hit want = reference.intersect(ray, tMin, tMax, test);
   const Hit got = tree.intersect(ray, tMin, tMax);
   std::ostringstream s;
   s.precision(9);
