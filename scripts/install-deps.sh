@@ -6,7 +6,7 @@ set -euo pipefail
 packages=(
   build-essential cmake pkg-config ninja-build
   libglm-dev nlohmann-json3-dev libcli11-dev
-  libtinygltf-dev libtinyobjloader-dev libopenimageio-dev
+  libtinygltf-dev libtinyobjloader-dev libopenimageio-dev openimageio-tools
   libgtest-dev libbenchmark-dev libcgal-dev
   libglfw3-dev libimgui-dev libepoxy-dev
   libembree-dev

@@ -2,7 +2,6 @@
 
 #include <cctype>
 #include <cstdio>
-#include <regex>
 
 namespace kdtrace {
 
@@ -15,6 +14,17 @@ bool climbs(const fs::path& p) {
   return p.empty() || *p.begin() == "..";
 }
 
+/// RFC 3986 scheme: ALPHA *( ALPHA / DIGIT / "+" / "-" / "." ) followed by ':'.
+bool hasUriScheme(const std::string& s) {
+  if (s.empty() || !std::isalpha(static_cast<unsigned char>(s[0]))) return false;
+  for (std::size_t i = 1; i < s.size(); ++i) {
+    const unsigned char c = static_cast<unsigned char>(s[i]);
+    if (c == ':') return true;
+    if (!std::isalnum(c) && c != '+' && c != '-' && c != '.') return false;
+  }
+  return false;
+}
+
 }  // namespace
 
 bool GltfFileGuard::allowed(const std::string& path) {
@@ -22,8 +32,7 @@ bool GltfFileGuard::allowed(const std::string& path) {
   if (path.compare(0, prefix.size(), prefix) != 0) return refuse(path, "is outside the folder");
   const std::string rel = path.substr(prefix.size());
   if (rel.empty() || rel[0] == '/' || rel[0] == '\\') return refuse(rel, "is an absolute path");
-  static const std::regex scheme("^[A-Za-z][A-Za-z0-9+.-]*:");
-  if (std::regex_search(rel, scheme)) return refuse(rel, "has a URI scheme (only data: is read)");
+  if (hasUriScheme(rel)) return refuse(rel, "has a URI scheme (only data: is read)");
   const fs::path normal = (root_ / rel).lexically_normal();
   if (climbs(normal.lexically_relative(root_)))
     return refuse(rel, "escapes the glTF file's folder");

@@ -31,7 +31,7 @@ void validate(const RenderSettings& s, int width, int height) {
   if (s.spp < 1 || s.spp > kMaxSpp)
     throw InputError("--spp", "must be in [1, 65536], got " + std::to_string(s.spp));
   if (s.maxDepth < 0 || s.maxDepth > kMaxDepth)
-    throw InputError("--max-depth", "must be in [0, 64], got " + std::to_string(s.maxDepth));
+    throw InputError("--depth", "must be in [0, 64], got " + std::to_string(s.maxDepth));
   if (s.threads < 0 || s.threads > 4096)
     throw InputError("--threads", "must be in [0, 4096], got " + std::to_string(s.threads));
   if (s.tileSize < 1 || s.tileSize > 4096)
