@@ -50,8 +50,8 @@ TEST(RenderSettingsValidation, AbsurdSettingsThrowInputErrorNamingTheOption) {
       {"--width", with([](RenderSettings& s) { s.width = s.height = 20000; })},  // > 2^28 pixels
       {"--spp", with([](RenderSettings& s) { s.spp = 0; })},
       {"--spp", with([](RenderSettings& s) { s.spp = 65537; })},
-      {"--max-depth", with([](RenderSettings& s) { s.maxDepth = -1; })},
-      {"--max-depth", with([](RenderSettings& s) { s.maxDepth = 65; })},
+      {"--depth", with([](RenderSettings& s) { s.maxDepth = -1; })},
+      {"--depth", with([](RenderSettings& s) { s.maxDepth = 65; })},
       {"--threads", with([](RenderSettings& s) { s.threads = -2; })},
       {"--tile-size", with([](RenderSettings& s) { s.tileSize = 0; })},
   };
