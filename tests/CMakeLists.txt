@@ -26,3 +26,11 @@ kdtrace_test_binary(cli_tests cli kdtrace_engine)
 if(TARGET cli_tests)
   add_dependencies(cli_tests kdtrace)
 endif()
+
+# Exact-arithmetic oracle tests (CGAL lives only here).
+find_package(CGAL 5.5 QUIET)
+if(CGAL_FOUND)
+  kdtrace_test_binary(oracle_tests oracle kdtrace_engine CGAL::CGAL)
+else()
+  message(STATUS "CGAL not found: the exact oracle tests are skipped")
+endif()
