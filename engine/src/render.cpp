@@ -6,6 +6,7 @@
 #include <limits>
 #include <string>
 
+#include "adaptive.h"
 #include "camera_rays.h"
 #include "kdtrace/error.h"
 #include "sampler.h"
@@ -30,6 +31,8 @@ void validate(const RenderSettings& s, int width, int height) {
                                     " exceeds 2^28 pixels");
   if (s.spp < 1 || s.spp > kMaxSpp)
     throw InputError("--spp", "must be in [1, 65536], got " + std::to_string(s.spp));
+  if (!(s.aaThreshold >= 0.0f && s.aaThreshold <= 1.0f))
+    throw InputError("--aa-threshold", "must be in [0, 1], got " + std::to_string(s.aaThreshold));
   if (s.maxDepth < 0 || s.maxDepth > kMaxDepth)
     throw InputError("--depth", "must be in [0, 64], got " + std::to_string(s.maxDepth));
   if (s.threads < 0 || s.threads > 4096)
@@ -48,6 +51,29 @@ struct TileGrid {
   }
 };
 
+void validateCrop(const TileRect& c, int width, int height) {
+  if (c.x0 == 0 && c.y0 == 0 && c.x1 == 0 && c.y1 == 0) return;  // the whole image
+  if (c.empty() || c.x0 < 0 || c.y0 < 0 || c.x1 > width || c.y1 > height)
+    throw InputError("--crop", std::to_string(c.x0) + "," + std::to_string(c.y0) + "," +
+                                   std::to_string(c.x1) + "," + std::to_string(c.y1) +
+                                   " is not a non-empty rectangle inside the " +
+                                   std::to_string(width) + "x" + std::to_string(height) + " image");
+}
+
+/// The grid's tiles clipped to the crop, those that meet it only. The grid stays aligned to the
+/// whole image so a crop renders exactly the pixels a full render would (docs/cluster.md).
+std::vector<TileRect> tilesToRender(const TileGrid& grid, const TileRect& crop) {
+  std::vector<TileRect> tiles;
+  for (int t = 0; t < grid.count(); ++t) {
+    TileRect r = grid.rect(t);
+    if (!crop.empty())
+      r = {std::max(r.x0, crop.x0), std::max(r.y0, crop.y0), std::min(r.x1, crop.x1),
+           std::min(r.y1, crop.y1)};
+    if (!r.empty()) tiles.push_back(r);
+  }
+  return tiles;
+}
+
 /// Everything a worker needs to render one tile.
 struct TileRenderer {
   const Scene& scene;
@@ -61,12 +87,15 @@ struct TileRenderer {
   bool cancelled() const { return control.cancel && control.cancel->load(); }
 
   glm::vec3 pixel(int x, int y, RayCounts& counts) const {
-    glm::vec3 sum(0.0f);
-    for (int s = 0; s < settings.spp; ++s) {
+    const auto sample = [&](int s) {
       const glm::vec2 o = pixelSample(settings.aa, settings.spp, settings.seed, x, y, s);
       ++counts.primary;
-      sum += integrator.trace(cameraRay(frame, float(x) + o.x, float(y) + o.y), 0, counts);
-    }
+      return integrator.trace(cameraRay(frame, float(x) + o.x, float(y) + o.y), 0, counts);
+    };
+    if (settings.aa == AaPattern::Adaptive)
+      return adaptivePixel(settings.spp, settings.aaThreshold, sample);
+    glm::vec3 sum(0.0f);
+    for (int s = 0; s < settings.spp; ++s) sum += sample(s);
     return sum / float(settings.spp);  // box filter
   }
 
@@ -101,6 +130,7 @@ RenderResult render(const Scene& scene, const SceneGeometry& geometry,
   const int width = settings.width != 0 ? settings.width : scene.camera.width;
   const int height = settings.height != 0 ? settings.height : scene.camera.height;
   validate(settings, width, height);
+  validateCrop(settings.crop, width, height);
   const CameraFrame frame = makeCameraFrame(scene.camera, width, height);
 
   RenderResult result;
@@ -110,7 +140,7 @@ RenderResult render(const Scene& scene, const SceneGeometry& geometry,
   image.width = width;
   image.height = height;
   const std::size_t pixels = std::size_t(width) * std::size_t(height);
-  image.rgb.assign(pixels, scene.background);
+  image.rgb.assign(pixels, settings.crop.empty() ? scene.background : glm::vec3(0.0f));
   if (settings.aovs) {
     image.depth.assign(pixels, std::numeric_limits<float>::infinity());
     image.normal.assign(pixels, glm::vec3(0.0f));
@@ -120,28 +150,30 @@ RenderResult render(const Scene& scene, const SceneGeometry& geometry,
   const TileGrid grid{width, height, settings.tileSize,
                       (width + settings.tileSize - 1) / settings.tileSize,
                       (height + settings.tileSize - 1) / settings.tileSize};
-  const int threads = resolveThreadCount(settings.threads, grid.count());
+  const std::vector<TileRect> tiles = tilesToRender(grid, settings.crop);
+  const int tileCount = int(tiles.size());
+  const int threads = resolveThreadCount(settings.threads, tileCount);
   const WhittedIntegrator integrator(scene, geometry, settings.maxDepth);
   const TileRenderer renderer{scene, geometry, settings, frame, integrator, control, image};
   std::vector<RayCounts> perThread(static_cast<std::size_t>(threads));
   std::atomic<int> tilesDone{0};
   std::atomic<std::uint64_t> raysSoFar{0};
 
-  const bool complete = runPool(grid.count(), threads, control.cancel, [&](int tile, int worker) {
+  const bool complete = runPool(tileCount, threads, control.cancel, [&](int tile, int worker) {
     RayCounts counts;
-    const TileRect rect = grid.rect(tile);
+    const TileRect rect = tiles[std::size_t(tile)];
     renderer.tile(rect, counts);
     perThread[std::size_t(worker)] += counts;
     if (renderer.cancelled()) return;  // the tile may be unfinished: report it as not done
     const int done = tilesDone.fetch_add(1) + 1;
     const std::uint64_t rays = raysSoFar.fetch_add(counts.total()) + counts.total();
     if (control.tileDone) control.tileDone(rect);
-    if (control.progress) control.progress(done, grid.count(), rays);
+    if (control.progress) control.progress(done, tileCount, rays);
   });
 
   for (const RayCounts& c : perThread) result.rays += c;
   if (control.target) result.image = *control.target;
-  result.cancelled = !complete || tilesDone.load() < grid.count();
+  result.cancelled = !complete || tilesDone.load() < tileCount;
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;
 }

@@ -17,6 +17,11 @@ namespace kdtrace {
 
 enum class AaPattern { Grid, Jitter, Random };
 
+struct TileRect {
+  int x0, y0, x1, y1;  ///< half-open pixel rectangle
+  bool empty() const { return x1 <= x0 || y1 <= y0; }
+};
+
 struct RenderSettings {
   int width = 0;   ///< 0: the camera's
   int height = 0;  ///< 0: the camera's
@@ -27,6 +32,9 @@ struct RenderSettings {
   std::uint64_t seed = 0;
   int tileSize = 32;
   bool aovs = false;  ///< also fill Image::depth, normal and primId (one more primary ray/pixel)
+  /// Empty: the whole image. Otherwise only the tiles meeting this rectangle are rendered (clipped
+  /// to it) and every pixel outside stays 0: one work unit of a render farm (docs/cluster.md).
+  TileRect crop{0, 0, 0, 0};
 };
 
 struct RayCounts {
@@ -52,10 +60,6 @@ struct Image {
 
   glm::vec3& at(int x, int y) { return rgb[std::size_t(y) * width + x]; }
   const glm::vec3& at(int x, int y) const { return rgb[std::size_t(y) * width + x]; }
-};
-
-struct TileRect {
-  int x0, y0, x1, y1;  ///< half-open pixel rectangle
 };
 
 /// Optional hooks; the callbacks run on worker threads and must be thread-safe.
