@@ -6,12 +6,22 @@
 namespace kdtrace::cli {
 
 void addRenderSettingsOptions(CLI::App& cmd, RenderSettings& s) {
-  const std::map<std::string, AaPattern> patterns{
-      {"grid", AaPattern::Grid}, {"jitter", AaPattern::Jitter}, {"random", AaPattern::Random}};
+  const std::map<std::string, AaPattern> patterns{{"grid", AaPattern::Grid},
+                                                  {"jitter", AaPattern::Jitter},
+                                                  {"random", AaPattern::Random},
+                                                  {"sobol", AaPattern::LowDiscrepancy},
+                                                  {"adaptive", AaPattern::Adaptive}};
   cmd.add_option("--spp", s.spp, "Primary samples per pixel")->capture_default_str();
-  cmd.add_option("--aa", s.aa, "Anti-aliasing pattern: grid, jitter or random")
+  cmd.add_option("--aa", s.aa,
+                 "Anti-aliasing pattern: grid, jitter, random, sobol (Owen-scrambled Sobol) or "
+                 "adaptive (4 Sobol samples, up to --spp where they disagree)")
       ->transform(CLI::CheckedTransformer(patterns, CLI::ignore_case))
       ->default_str("jitter");
+  cmd.add_option("--aa-threshold", s.aaThreshold,
+                 "Adaptive: per-channel contrast (max-min)/(max+min) above which a pixel gets "
+                 "the full --spp")
+      ->check(CLI::Range(0.0f, 1.0f))
+      ->capture_default_str();
   cmd.add_option("--depth", s.maxDepth, "Maximum reflection/refraction depth")
       ->capture_default_str();
   cmd.add_option("--threads", s.threads, "Worker threads (0: all cores)")

@@ -22,6 +22,10 @@ constexpr std::uint64_t mix64(std::uint64_t z) {
   return z ^ (z >> 31);
 }
 
+/// 64 hashed bits of the counter.
+std::uint64_t counterHash(std::uint64_t seed, std::uint32_t x, std::uint32_t y,
+                          std::uint32_t sample, std::uint32_t dimension);
+
 /// Uniform in [0, 1) with 24 random bits, from the counter alone.
 float counterUniform(std::uint64_t seed, std::uint32_t x, std::uint32_t y, std::uint32_t sample,
                      std::uint32_t dimension);
@@ -33,8 +37,16 @@ struct StrataLayout {
 };
 StrataLayout strataLayout(int spp);
 
+/// Point `index` of the first two Sobol dimensions (Sobol 1967; direction numbers of Joe & Kuo),
+/// as 32-bit fractions, each dimension Owen-scrambled (Owen 1995) with its own seed by the hash of
+/// Burley, "Practical Hash-based Owen Scrambling" (JCGT 2020). Scrambling keeps the (0,2)-sequence
+/// property: every aligned block of 2^m points has one point in each elementary interval of area
+/// 2^-m, while different seeds decorrelate pixels.
+glm::uvec2 sobolOwen(std::uint32_t index, std::uint32_t seedX, std::uint32_t seedY);
+
 /// Where sample `sample` of pixel (x, y) lies inside the pixel, in [0, 1)². Grid: stratum centres;
-/// Jitter: one uniform point per stratum; Random: uniform over the pixel. One sample per pixel is
+/// Jitter: one uniform point per stratum; Random: uniform over the pixel; LowDiscrepancy and
+/// Adaptive: point `sample` of the pixel's scrambled Sobol sequence. One sample per pixel is
 /// always the pixel centre, whatever the pattern, so 1-spp images are the classic Whitted image.
 glm::vec2 pixelSample(AaPattern pattern, int spp, std::uint64_t seed, int x, int y, int sample);
 

@@ -51,7 +51,7 @@ bool drawRenderSettings(RenderSettings& s) {
   if (!ImGui::CollapsingHeader("Ray tracer", ImGuiTreeNodeFlags_DefaultOpen)) return false;
   edited |= ImGui::SliderInt("recursion depth", &s.maxDepth, 0, 16);
   int aa = int(s.aa);
-  if (ImGui::Combo("AA pattern", &aa, "grid\0jitter\0random\0")) {
+  if (ImGui::Combo("AA pattern", &aa, "grid\0jitter\0random\0sobol\0adaptive\0")) {
     s.aa = AaPattern(aa);
     edited = true;
   }
