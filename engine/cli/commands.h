@@ -9,5 +9,6 @@ namespace kdtrace::cli {
 void addRenderCommand(CLI::App& app);
 void addInfoCommand(CLI::App& app);
 void addRaysCommand(CLI::App& app);
+void addMergeCommand(CLI::App& app);
 
 }  // namespace kdtrace::cli

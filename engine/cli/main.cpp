@@ -13,6 +13,7 @@ int main(int argc, char** argv) {
   kdtrace::cli::addRenderCommand(app);
   kdtrace::cli::addInfoCommand(app);
   kdtrace::cli::addRaysCommand(app);
+  kdtrace::cli::addMergeCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -14,6 +14,7 @@
 #include "kdtrace/scene_loader.h"
 #include "progress.h"
 #include "scene_options.h"
+#include "tiles.h"
 
 namespace kdtrace::cli {
 namespace {
@@ -24,6 +25,7 @@ struct RenderArgs {
   RenderSettings settings;
   AcceleratorChoice accel;
   bool savePartial = false;
+  WorkUnitArgs unit;  ///< --tile / --crop: render one part of the image
 };
 
 void checkOutputPath(const std::filesystem::path& out) {
@@ -73,14 +75,15 @@ void printSummary(const Scene& scene, const SceneGeometry& geometry, const Rende
 
 /// Ctrl-C: without --save-partial nothing is written; with it the finished tiles are (the rest
 /// black). Either way the exit code is 130.
-int finishInterrupted(const RenderArgs& args, RenderResult& result, const FinishedTiles& tiles) {
+int finishInterrupted(const RenderArgs& args, RenderResult& result, const FinishedTiles& tiles,
+                      const TileRect& crop) {
   if (!args.savePartial) {
     std::fprintf(stderr, "kdtrace: interrupted, no output written (--save-partial keeps tiles)\n");
     return kInterruptedExitCode;
   }
   tiles.keepOnly(result.image);
   const AbortCleanup cleanup(args.output);
-  writeImage(args.output, result.image);
+  writeRenderOutput(args.output, result.image, crop);
   std::fprintf(stderr, "kdtrace: interrupted, wrote the %zu finished tiles to %s\n", tiles.count(),
                args.output.c_str());
   return kInterruptedExitCode;
@@ -91,6 +94,8 @@ int runRender(const RenderArgs& args) {
   const std::filesystem::path out = args.output;
   checkOutputPath(out);
   const bool exr = out.extension() == ".exr";
+  if (args.unit.given() && !exr)
+    throw InputError(out.string(), "a --tile/--crop part is written as .exr (float, exact)");
   RenderSettings settings = args.settings;
   settings.aovs = settings.aovs && exr;
   if (settings.width > 0 && settings.height > 0)
@@ -98,8 +103,10 @@ int runRender(const RenderArgs& args) {
   const std::filesystem::path scenePath =
       args.scene.empty() ? defaultScenePath() : std::filesystem::path(args.scene);
   const Scene scene = loadScene(scenePath);
-  checkImageMemory(settings.width > 0 ? settings.width : scene.camera.width,
-                   settings.height > 0 ? settings.height : scene.camera.height, settings.aovs, exr);
+  const int width = settings.width > 0 ? settings.width : scene.camera.width;
+  const int height = settings.height > 0 ? settings.height : scene.camera.height;
+  checkImageMemory(width, height, settings.aovs, exr);
+  settings.crop = resolveWorkUnit(args.unit, width, height, settings.tileSize);
   const SceneGeometry geometry(scene, args.accel.options(args.settings.threads));
 
   FinishedTiles tiles;
@@ -113,10 +120,10 @@ int runRender(const RenderArgs& args) {
   interrupt.renderStarts();
   RenderResult result = render(scene, geometry, settings, control);
   progress.finish();
-  if (result.cancelled) return finishInterrupted(args, result, tiles);
+  if (result.cancelled) return finishInterrupted(args, result, tiles, settings.crop);
   {
     const AbortCleanup cleanup(out);
-    writeImage(out, result.image);
+    writeRenderOutput(out, result.image, settings.crop);
   }
 
   const int threads = settings.threads > 0 ? settings.threads
@@ -140,6 +147,7 @@ void addRenderCommand(CLI::App& app) {
   addAcceleratorOptions(*cmd, args->accel);
   cmd->add_flag("--aovs", args->settings.aovs,
                 "Add depth, normal and triangle-id channels (EXR output only)");
+  addWorkUnitOptions(*cmd, args->unit);
   cmd->add_flag("--save-partial", args->savePartial,
                 "On Ctrl-C, write the finished tiles (the rest black) instead of nothing");
   cmd->callback([args] {

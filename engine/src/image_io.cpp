@@ -21,6 +21,7 @@ namespace kdtrace {
 namespace {
 
 constexpr long long kMaxTextureSide = 16384;
+constexpr long long kMaxPartSide = 65536;  ///< the renderer's largest image side
 
 std::string lowerExtension(const std::filesystem::path& path) {
   std::string ext = path.extension().string();
@@ -57,10 +58,20 @@ struct ExrAovPixel {
 };
 static_assert(sizeof(ExrAovPixel) == 32);
 
-void writeWithOiio(const std::filesystem::path& file, const Image& image, bool png) {
+/// Where `image` lies in the picture: the EXR data window inside the display window.
+struct Frame {
+  int x = 0, y = 0, fullWidth = 0, fullHeight = 0;
+};
+
+void writeWithOiio(const std::filesystem::path& file, const Image& image, bool png,
+                   const Frame& frame) {
   const bool aovs = !png && !image.depth.empty();
   OIIO::ImageSpec spec(image.width, image.height, aovs ? 8 : 3,
                        png ? OIIO::TypeDesc::UINT8 : OIIO::TypeDesc::FLOAT);
+  spec.x = frame.x;
+  spec.y = frame.y;
+  spec.full_width = frame.fullWidth;
+  spec.full_height = frame.fullHeight;
   std::vector<std::uint8_t> bytes;
   std::vector<ExrAovPixel> aovPixels;
   const void* data = image.rgb.data();
@@ -104,7 +115,8 @@ std::unique_ptr<OIIO::ImageInput> openInput(const std::filesystem::path& path) {
   return in;
 }
 
-RawImage readRaw(OIIO::ImageInput& in, const std::filesystem::path& path) {
+RawImage readRaw(OIIO::ImageInput& in, const std::filesystem::path& path,
+                 long long maxSide = kMaxTextureSide) {
   const OIIO::ImageSpec& spec = in.spec();
   RawImage raw;
   raw.width = spec.width;
@@ -113,9 +125,10 @@ RawImage readRaw(OIIO::ImageInput& in, const std::filesystem::path& path) {
   raw.names = spec.channelnames;
   if (raw.width <= 0 || raw.height <= 0 || raw.channels <= 0)
     throw InputError(path.string(), "image has no pixels");
-  if (raw.width > kMaxTextureSide || raw.height > kMaxTextureSide)
+  if (raw.width > maxSide || raw.height > maxSide)
     throw InputError(path.string(), "image of " + std::to_string(raw.width) + "x" +
-                                        std::to_string(raw.height) + " exceeds 16384x16384");
+                                        std::to_string(raw.height) + " exceeds " +
+                                        std::to_string(maxSide) + "x" + std::to_string(maxSide));
   const OIIO::TypeDesc::BASETYPE base = OIIO::TypeDesc::BASETYPE(spec.format.basetype);
   raw.encoded = !(base == OIIO::TypeDesc::HALF || base == OIIO::TypeDesc::FLOAT ||
                   base == OIIO::TypeDesc::DOUBLE);
@@ -178,6 +191,42 @@ std::uint32_t packRgba8(glm::vec3 linear) {
          (std::uint32_t(linearToSrgb8(linear.z)) << 16) | 0xFF000000u;
 }
 
+namespace {
+
+/// Writes through a temporary beside `path`, renamed at the end: no half-written file is left.
+void writeAtomically(const std::filesystem::path& path, const Image& image, bool png,
+                     const Frame& frame) {
+  const std::filesystem::path temp = temporaryPath(path);
+  try {
+    writeWithOiio(temp, image, png, frame);
+    std::filesystem::rename(temp, path);
+  } catch (const std::exception& e) {
+    std::error_code ignored;
+    std::filesystem::remove(temp, ignored);
+    throw InputError(path.string(), e.what());
+  }
+}
+
+/// The `window` of `image` as an image of its own, AOVs included.
+Image windowOf(const Image& image, const TileRect& w) {
+  Image out;
+  out.width = w.x1 - w.x0;
+  out.height = w.y1 - w.y0;
+  const bool aovs = !image.depth.empty();
+  for (int y = w.y0; y < w.y1; ++y) {
+    const std::size_t row = std::size_t(y) * image.width;
+    const auto first = std::ptrdiff_t(row + w.x0), last = std::ptrdiff_t(row + w.x1);
+    out.rgb.insert(out.rgb.end(), image.rgb.begin() + first, image.rgb.begin() + last);
+    if (!aovs) continue;
+    out.depth.insert(out.depth.end(), image.depth.begin() + first, image.depth.begin() + last);
+    out.normal.insert(out.normal.end(), image.normal.begin() + first, image.normal.begin() + last);
+    out.primId.insert(out.primId.end(), image.primId.begin() + first, image.primId.begin() + last);
+  }
+  return out;
+}
+
+}  // namespace
+
 void writeImage(const std::filesystem::path& path, const Image& image) {
   const std::string ext = lowerExtension(path);
   if (ext != ".png" && ext != ".exr")
@@ -189,15 +238,38 @@ void writeImage(const std::filesystem::path& path, const Image& image) {
       (image.depth.size() != image.rgb.size() || image.normal.size() != image.rgb.size() ||
        image.primId.size() != image.rgb.size()))
     throw InputError(path.string(), "image has AOVs of inconsistent sizes");
-  const std::filesystem::path temp = temporaryPath(path);
-  try {
-    writeWithOiio(temp, image, ext == ".png");
-    std::filesystem::rename(temp, path);
-  } catch (const std::exception& e) {
-    std::error_code ignored;
-    std::filesystem::remove(temp, ignored);
-    throw InputError(path.string(), e.what());
-  }
+  writeAtomically(path, image, ext == ".png", {0, 0, image.width, image.height});
+}
+
+void writeImagePart(const std::filesystem::path& path, const Image& image, const TileRect& window) {
+  if (lowerExtension(path) != ".exr")
+    throw InputError(path.string(), "a part of an image must be written as .exr (float, exact)");
+  if (image.width <= 0 || image.height <= 0 ||
+      image.rgb.size() != std::size_t(image.width) * image.height)
+    throw InputError(path.string(), "image has no or inconsistent pixels");
+  if (window.empty() || window.x0 < 0 || window.y0 < 0 || window.x1 > image.width ||
+      window.y1 > image.height)
+    throw InputError(path.string(), "the part's window lies outside the image");
+  writeAtomically(path, windowOf(image, window), false,
+                  {window.x0, window.y0, image.width, image.height});
+}
+
+ImagePart readImagePart(const std::filesystem::path& path) {
+  auto in = openInput(path);
+  const OIIO::ImageSpec& spec = in->spec();
+  const RawImage raw = readRaw(*in, path, kMaxPartSide);
+  ImagePart part;
+  part.fullWidth = spec.full_width;
+  part.fullHeight = spec.full_height;
+  part.window = {spec.x, spec.y, spec.x + raw.width, spec.y + raw.height};
+  if (spec.full_x != 0 || spec.full_y != 0 || part.window.x0 < 0 || part.window.y0 < 0 ||
+      part.window.x1 > part.fullWidth || part.window.y1 > part.fullHeight)
+    throw InputError(path.string(), "its data window does not lie inside a display window at 0,0");
+  part.pixels.width = raw.width;
+  part.pixels.height = raw.height;
+  part.pixels.rgb = rgbOf(raw);
+  readAovs(*in, raw, path, part.pixels);
+  return part;
 }
 
 Texture readTexture(const std::filesystem::path& path) {

@@ -21,6 +21,22 @@ std::uint32_t packRgba8(glm::vec3 linear);
 /// half-written file is ever left. Throws InputError naming the path on failure.
 void writeImage(const std::filesystem::path& path, const Image& image);
 
+/// One work unit of a split render (docs/cluster.md): the pixels of `window` within a
+/// fullWidth x fullHeight image.
+struct ImagePart {
+  int fullWidth = 0, fullHeight = 0;
+  TileRect window{0, 0, 0, 0};
+  Image pixels;  ///< window-sized (and AOVs when the file has them)
+};
+
+/// Writes `window` of the full-size `image` as an `.exr` (float, exact) whose data window is
+/// `window` and whose display window is the whole image, atomically like writeImage().
+void writeImagePart(const std::filesystem::path& path, const Image& image, const TileRect& window);
+
+/// Reads a file written by writeImagePart() (or any EXR: a plain one is a part covering itself).
+/// Throws InputError naming the path.
+ImagePart readImagePart(const std::filesystem::path& path);
+
 /// Reads an image for use as a texture: sRGB-encoded 8/16-bit formats are decoded to linear,
 /// float formats (EXR, HDR) taken as linear; grayscale is spread to RGB. Throws InputError.
 Texture readTexture(const std::filesystem::path& path);
