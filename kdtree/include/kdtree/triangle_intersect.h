@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <limits>
 #include <utility>
 
 #include "kdtree/geometry.h"
@@ -79,6 +80,66 @@ inline bool intersectWatertight(const WatertightRay& r, const Triangle& tri, flo
   uOut = v * rcpDet;
   vOut = w * rcpDet;
   return true;
+}
+
+/// γ(n) = nε/(1 − nε), ε = 2⁻²⁴: the bound on the relative error of n successive float roundings
+/// (Higham; "Physically Based Rendering", 4th ed., §6.8.1).
+constexpr float gammaBound(int n) {
+  constexpr float eps = std::numeric_limits<float>::epsilon() * 0.5f;
+  return (float(n) * eps) / (1.0f - float(n) * eps);
+}
+
+/// Conservative error bounds of one hit of the watertight test.
+struct WatertightErrorBounds {
+  /// Bound on |t − t_exact|, t_exact being where the exact ray meets the exact triangle's plane.
+  float t = 0.0f;
+  /// Bound on the error of each barycentric coordinate e_i/det: a reported hit may lie outside
+  /// the exact triangle by at most this much in barycentric terms (and a miss inside it).
+  float barycentric = 0.0f;
+};
+
+/// The error bounds of a hit at `t` that the watertight test reported on `tri`: pbrt's derivation
+/// for this very test ("Physically Based Rendering", 3rd ed. §3.9.6, 4th ed. §6.8.4: δx, δy, δz
+/// of the translated and sheared vertices, δe of the edge functions, then δt), plus γ(3)|t| for
+/// the rounding of 1/det and the final product, which pbrt leaves out. A second pass over the
+/// vertices, so callers ask for it only for the hit they keep.
+inline WatertightErrorBounds watertightErrorBounds(const WatertightRay& r, const Triangle& tri,
+                                                   float t) {
+  const Vec3 a = tri.v0 - r.org, b = tri.v1 - r.org, c = tri.v2 - r.org;
+  const float ax = a[r.kx] - r.sx * a[r.kz], ay = a[r.ky] - r.sy * a[r.kz];
+  const float bx = b[r.kx] - r.sx * b[r.kz], by = b[r.ky] - r.sy * b[r.kz];
+  const float cx = c[r.kx] - r.sx * c[r.kz], cy = c[r.ky] - r.sy * c[r.kz];
+  const float e0 = cx * by - cy * bx, e1 = ax * cy - ay * cx, e2 = bx * ay - by * ax;
+  auto max3 = [](float x, float y, float z) {
+    return std::fmax(std::fabs(x), std::fmax(std::fabs(y), std::fabs(z)));
+  };
+  const float maxZt = max3(r.sz * a[r.kz], r.sz * b[r.kz], r.sz * c[r.kz]);
+  const float maxXt = max3(ax, bx, cx), maxYt = max3(ay, by, cy);
+  const float deltaZ = gammaBound(3) * maxZt;
+  const float deltaX = gammaBound(5) * (maxXt + maxZt);
+  const float deltaY = gammaBound(5) * (maxYt + maxZt);
+  const float deltaE = 2.0f * (gammaBound(2) * maxXt * maxYt + deltaY * maxXt + deltaX * maxYt);
+  const float maxE = max3(e0, e1, e2);
+  const float absDet = std::fabs(e0 + e1 + e2);
+  WatertightErrorBounds bounds;
+  bounds.t = 3.0f * (gammaBound(3) * maxE * maxZt + deltaE * maxZt + deltaZ * maxE) / absDet +
+             gammaBound(3) * std::fabs(t);
+  // e_i/det with every e_i off by δe, hence det by 3δe.
+  bounds.barycentric = (deltaE + 3.0f * deltaE * maxE / absDet) / absDet + gammaBound(2);
+  return bounds;
+}
+
+/// pbrt-v4's bound on the error of the hit point p = (1−u−v)·v0 + u·v1 + v·v2 evaluated in float
+/// ("Physically Based Rendering", 4th ed. §6.8.5): γ(7)·(|b0·v0| + |b1·v1| + |b2·v2|), per
+/// component. Whatever the error in (u, v), the interpolated point is on the triangle's plane up
+/// to this bound, so a secondary ray is safe once its origin is moved further than the bound's
+/// projection on the normal (docs/exactness.md; the engine's Wächter & Binder offset does that).
+inline Vec3 barycentricPointErrorBound(const Triangle& tri, float u, float v) {
+  const float w = 1.0f - u - v;
+  auto sum = [&](int k) {
+    return std::fabs(w * tri.v0[k]) + std::fabs(u * tri.v1[k]) + std::fabs(v * tri.v2[k]);
+  };
+  return Vec3{sum(0), sum(1), sum(2)} * gammaBound(7);
 }
 
 /// Möller–Trumbore, "Fast, Minimum Storage Ray/Triangle Intersection", JGT 2(1), 1997. Not
