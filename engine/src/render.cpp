@@ -86,16 +86,15 @@ struct TileRenderer {
 
   bool cancelled() const { return control.cancel && control.cancel->load(); }
 
+  glm::vec3 sample(int x, int y, int s, RayCounts& counts) const {
+    const glm::vec2 o = pixelSample(settings.aa, settings.spp, settings.seed, x, y, s);
+    ++counts.primary;
+    return integrator.trace(cameraRay(frame, float(x) + o.x, float(y) + o.y), 0, counts);
+  }
+
   glm::vec3 pixel(int x, int y, RayCounts& counts) const {
-    const auto sample = [&](int s) {
-      const glm::vec2 o = pixelSample(settings.aa, settings.spp, settings.seed, x, y, s);
-      ++counts.primary;
-      return integrator.trace(cameraRay(frame, float(x) + o.x, float(y) + o.y), 0, counts);
-    };
-    if (settings.aa == AaPattern::Adaptive)
-      return adaptivePixel(settings.spp, settings.aaThreshold, sample);
     glm::vec3 sum(0.0f);
-    for (int s = 0; s < settings.spp; ++s) sum += sample(s);
+    for (int s = 0; s < settings.spp; ++s) sum += sample(x, y, s, counts);
     return sum / float(settings.spp);  // box filter
   }
 
@@ -111,6 +110,15 @@ struct TileRenderer {
   }
 
   void tile(const TileRect& r, RayCounts& counts) const {
+    if (settings.aa == AaPattern::Adaptive) {
+      const auto trace = [&](int x, int y, int s) { return sample(x, y, s, counts); };
+      if (!adaptiveTile(
+              r, image.width, image.height, settings, trace, [&] { return cancelled(); }, image))
+        return;
+      for (int y = r.y0; y < r.y1 && settings.aovs; ++y)
+        for (int x = r.x0; x < r.x1; ++x) aovs(x, y, counts);
+      return;
+    }
     for (int y = r.y0; y < r.y1; ++y) {
       if (cancelled()) return;
       for (int x = r.x0; x < r.x1; ++x) {

@@ -3,7 +3,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <set>
+#include <vector>
 
 namespace kdtrace {
 namespace {
@@ -70,6 +72,83 @@ TEST(Sampler, RandomNumbersAreRoughlyUniform) {
     ++bins[int(u * 16)];
   }
   for (int b = 0; b < 16; ++b) EXPECT_NEAR(bins[b], 4096, 205) << "bin " << b;
+}
+
+/// Cell of point p in the 2^a × 2^b grid of elementary intervals.
+int cellOf(glm::vec2 p, int a, int b) {
+  return int(p.y * float(1 << b)) * (1 << a) + int(p.x * float(1 << a));
+}
+
+TEST(Sampler, SobolPointsFillEveryElementaryIntervalOnce) {
+  // The first 2^k scrambled Sobol points of any pixel form a (0,k,2)-net: each 2^a × 2^(k-a) grid
+  // has exactly one point per cell.
+  for (const std::uint64_t seed : {0ull, 7ull, 123456789ull})
+    for (int px = 0; px < 6; ++px)
+      for (int k = 0; k <= 8; ++k)
+        for (int a = 0; a <= k; ++a) {
+          std::set<int> cells;
+          for (int s = 0; s < (1 << k); ++s) {
+            const glm::vec2 p = pixelSample(AaPattern::LowDiscrepancy, 256, seed, px, 2 * px, s);
+            ASSERT_TRUE(p.x >= 0.0f && p.x < 1.0f && p.y >= 0.0f && p.y < 1.0f)
+                << "sample " << s << " at " << p.x << "," << p.y;
+            cells.insert(cellOf(p, a, k - a));
+          }
+          EXPECT_EQ(int(cells.size()), 1 << k) << "seed " << seed << " pixel " << px << " k " << k
+                                               << " grid " << (1 << a) << "x" << (1 << (k - a));
+        }
+}
+
+TEST(Sampler, LaterSobolBlocksAreNetsToo) {
+  // Points [256, 512) of the sequence: the refinement of an adaptive pixel stays well spread.
+  for (int a = 0; a <= 8; ++a) {
+    std::set<std::uint32_t> cells;
+    for (std::uint32_t i = 256; i < 512; ++i) {
+      const glm::uvec2 p = sobolOwen(i, 0xDEADBEEFu, 0x12345678u);
+      cells.insert(((p.y >> (32 - (8 - a))) << a) | (a == 0 ? 0u : p.x >> (32 - a)));
+    }
+    EXPECT_EQ(cells.size(), 256u) << "grid " << (1 << a) << "x" << (1 << (8 - a));
+  }
+}
+
+TEST(Sampler, SobolScramblingDiffersBetweenPixelsAndSeeds) {
+  const glm::vec2 base = pixelSample(AaPattern::LowDiscrepancy, 16, 1, 10, 10, 3);
+  EXPECT_NE(base, pixelSample(AaPattern::LowDiscrepancy, 16, 1, 11, 10, 3));
+  EXPECT_NE(base, pixelSample(AaPattern::LowDiscrepancy, 16, 1, 10, 11, 3));
+  EXPECT_NE(base, pixelSample(AaPattern::LowDiscrepancy, 16, 2, 10, 10, 3));
+  EXPECT_EQ(base, pixelSample(AaPattern::Adaptive, 16, 1, 10, 10, 3));  // one sequence for both
+  EXPECT_EQ(pixelSample(AaPattern::LowDiscrepancy, 1, 1, 10, 10, 0), glm::vec2(0.5f, 0.5f));
+}
+
+/// Mean squared error of the area of a half-plane inside the unit square, estimated from 16
+/// samples, over 2000 random edges.
+double edgeCoverageMse(AaPattern pattern) {
+  double sum = 0.0;
+  constexpr int kEdges = 2000, kSpp = 16;
+  for (int e = 0; e < kEdges; ++e) {
+    // Edge through (cx, cy) with angle theta: points with (p - c)·n < 0 are covered.
+    const float theta = 6.2831853f * counterUniform(99, e, 0, 0, 0);
+    const glm::vec2 c{counterUniform(99, e, 0, 0, 1), counterUniform(99, e, 0, 0, 2)};
+    const glm::vec2 n{std::cos(theta), std::sin(theta)};
+    int inside = 0, fine = 0;
+    for (int s = 0; s < kSpp; ++s)
+      inside += glm::dot(pixelSample(pattern, kSpp, 5, e, 1, s) - c, n) < 0.0f;
+    for (int i = 0; i < 256; ++i)  // the exact area on a 256 × 256 grid of cell centres
+      for (int j = 0; j < 256; ++j)
+        fine += glm::dot(glm::vec2((i + 0.5f) / 256.0f, (j + 0.5f) / 256.0f) - c, n) < 0.0f;
+    const double err = double(inside) / kSpp - double(fine) / 65536.0;
+    sum += err * err;
+  }
+  return sum / kEdges;
+}
+
+TEST(Sampler, SobolAndJitterEstimateEdgeCoverageBetterThanRandom) {
+  // Stratified estimates of an edge's coverage converge as N^-3/4 against random's N^-1/2
+  // (Mitchell 1987): at 16 spp their error must be well under half of random's.
+  const double random = edgeCoverageMse(AaPattern::Random);
+  const double sobol = edgeCoverageMse(AaPattern::LowDiscrepancy);
+  const double jitter = edgeCoverageMse(AaPattern::Jitter);
+  EXPECT_LT(sobol, 0.5 * random) << "sobol " << sobol << " random " << random;
+  EXPECT_LT(jitter, 0.5 * random) << "jitter " << jitter << " random " << random;
 }
 
 }  // namespace
