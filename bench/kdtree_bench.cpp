@@ -4,6 +4,7 @@
 // benchmark's threads. Run: build/<dir>/bin/kdtrace_bench --benchmark_filter=...
 #include <benchmark/benchmark.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <functional>
 #include <map>
@@ -168,6 +169,8 @@ void buildBenchmark(benchmark::State& state, bool embree) {
 #endif
     kdt::Config config;
     config.threads = threads;
+    if (const char* e = std::getenv("KDT_BINNED_ABOVE")) config.binnedAbove = std::stoul(e);
+    if (const char* e = std::getenv("KDT_BINS")) config.bins = std::stoi(e);
     const kdt::KdTree tree(tris, config);
     seconds = tree.stats().buildSeconds;
     state.SetIterationTime(seconds);

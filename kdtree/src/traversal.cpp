@@ -99,15 +99,14 @@ Hit traverse(const std::vector<std::uint64_t>& nodes, const std::vector<std::uin
       const std::uint32_t first = belowFirst ? below : above;
       const std::uint32_t second = belowFirst ? above : below;
       const bool visitFirst = tpHi >= t0, visitSecond = tpLo <= t1;
-      if (visitFirst && visitSecond) {
-        stack[top++] = {second, std::max(t0, tpLo), t1};
-        index = first;
-        t1 = std::min(t1, tpHi);
-      } else if (visitFirst) {
-        index = first;
-      } else {
-        index = second;
-      }
+      // Branch-free: which children a ray visits is a coin toss to the branch predictor. Where
+      // only one child is visited, narrowing its interval by the plane changes nothing (tpHi > t1
+      // when the second is not visited, tpLo < t0 when the first is not), so the same updates
+      // serve every case; the entry written above the stack top is live only when both are.
+      stack[top] = {second, std::max(t0, tpLo), t1};
+      top += visitFirst & visitSecond;
+      index = visitFirst ? first : second;
+      t1 = visitFirst ? std::min(t1, tpHi) : t1;
       continue;
     }
 

@@ -32,6 +32,14 @@ struct Config {
   /// Worker threads for the build; 0 means all hardware threads. The tree is identical for any
   /// count.
   int threads = 0;
+  /// Nodes with more triangles than this choose their plane among `bins` − 1 evenly spaced
+  /// candidates per axis by min-max binning (Shevtsov, Soupikov & Kapustin 2007) instead of the
+  /// exact sweep over every triangle's bounds, and need no sorted event lists. Binning only
+  /// estimates the SAH, so it is kept to the large upper nodes, where the exact planes are dense
+  /// anyway; the default was measured in docs/kdtree.md (build time against SAH cost).
+  std::size_t binnedAbove = 1024;
+  /// Bins per axis for binned nodes (2 to 256).
+  int bins = 32;
   /// Which ray/triangle test the queries use.
   TriangleTest triangleTest = TriangleTest::Watertight;
 };
