@@ -1,0 +1,43 @@
+#!/usr/bin/env bash
+# Sanitizer runs, lean enough for CI on 2 cores:
+#  - asan preset (AddressSanitizer + UndefinedBehaviorSanitizer): builds the engine, CLI, viewer
+#    core and tests (no benchmarks) and runs the whole ctest suite;
+#  - tsan preset (ThreadSanitizer): builds the test binaries only and runs the tests that exercise
+#    threads: the renderer's thread pool, the kd-tree's parallel build, the viewer's trace job.
+# SANITIZERS="asan tsan" (default) picks the runs; SANITIZER_JOBS the build parallelism.
+# Prints the wall time of each run.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+jobs="${SANITIZER_JOBS:-$(nproc)}"
+runs="${SANITIZERS:-asan tsan}"
+tsan_filter="${TSAN_FILTER:-Render|Thread|TraceJob|Interrupt}"
+status=0
+
+# A sanitizer report fails the test that triggered it; leaks are reported at exit.
+export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1:strict_string_checks=1}"
+export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}"
+export TSAN_OPTIONS="${TSAN_OPTIONS:-halt_on_error=1:second_deadlock_stack=1}"
+
+# Each step chained with &&: `set -e` does not apply inside a function called as an if condition.
+run_asan() {
+  cmake --preset asan -DKDTRACE_BUILD_BENCH=OFF >/dev/null &&
+    cmake --build --preset asan -j "$jobs" &&
+    ctest --preset asan -j "$jobs"
+}
+
+run_tsan() {
+  # OpenImageIO and tinygltf are not instrumented: only our own code's races are seen, which is
+  # what the thread pool, kd-tree build and trace job tests are for.
+  cmake --preset tsan -DKDTRACE_BUILD_BENCH=OFF >/dev/null &&
+    cmake --build --preset tsan -j "$jobs" --target kdtrace engine_tests kdtree_tests cli_tests \
+      viewer_tests &&
+    ctest --preset tsan -j "$jobs" -R "$tsan_filter"
+}
+
+for run in $runs; do
+  start=$(date +%s)
+  if "run_$run"; then result=ok; else result=FAILED; status=1; fi
+  echo "sanitizers: $run: $result in $(($(date +%s) - start)) s"
+done
+exit "$status"
