@@ -12,6 +12,7 @@ packages=(
   libembree-dev
   xvfb xauth xdotool imagemagick libgl1-mesa-dri mesa-utils
   clang libclang-rt-14-dev
+  python3-matplotlib
   libopenmpi-dev openmpi-bin
 )
 
