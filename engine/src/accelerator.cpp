@@ -7,18 +7,23 @@
 namespace kdtrace {
 namespace {
 
-/// Tests every triangle: the reference the kd-tree is checked against.
+/// Tests every triangle: the reference the kd-tree is checked against. Like the tree it skips
+/// degenerate triangles (kdt::isDegenerate), which Möller–Trumbore would otherwise hit when their
+/// determinant rounds away from zero.
 class BruteForce final : public Accelerator {
  public:
   BruteForce(std::vector<kdt::Triangle> triangles, kdt::TriangleTest test)
-      : triangles_(std::move(triangles)), test_(test) {}
+      : triangles_(std::move(triangles)), test_(test) {
+    usable_.reserve(triangles_.size());
+    for (const kdt::Triangle& t : triangles_) usable_.push_back(!kdt::isDegenerate(t));
+  }
 
   kdt::Hit intersect(const kdt::Ray& ray, float tMin, float tMax) const override {
     kdt::Hit hit;
     const kdt::WatertightRay wr(ray);
     for (std::uint32_t i = 0; i < triangles_.size(); ++i) {
       float t, u, v;
-      if (test(ray, wr, triangles_[i], tMin, tMax, t, u, v)) {
+      if (usable_[i] && test(ray, wr, triangles_[i], tMin, tMax, t, u, v)) {
         tMax = t;
         hit = {t, u, v, i};
       }
@@ -29,8 +34,8 @@ class BruteForce final : public Accelerator {
   bool occluded(const kdt::Ray& ray, float tMin, float tMax) const override {
     const kdt::WatertightRay wr(ray);
     float t, u, v;
-    for (const kdt::Triangle& tri : triangles_)
-      if (test(ray, wr, tri, tMin, tMax, t, u, v)) return true;
+    for (std::uint32_t i = 0; i < triangles_.size(); ++i)
+      if (usable_[i] && test(ray, wr, triangles_[i], tMin, tMax, t, u, v)) return true;
     return false;
   }
 
@@ -49,6 +54,7 @@ class BruteForce final : public Accelerator {
   }
 
   std::vector<kdt::Triangle> triangles_;
+  std::vector<char> usable_;
   kdt::TriangleTest test_;
 };
 
