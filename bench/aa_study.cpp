@@ -7,11 +7,14 @@
 //
 // convergence renders a reference (jittered, --ref-spp, its own seed), then every pattern at
 // 1, 2, 4, ... --max-spp with --repeats seeds: RMSE is the root of the mean squared error over the
-// seeds (pixels and channels alike), time the fastest repeat. Adaptive also runs at each threshold
-// of --thresholds. threads renders SCENE at its camera's size on 1 ... --max-threads threads.
+// seeds (pixels and channels alike), time the fastest repeat, both wall-clock and CPU (the
+// process's, all threads together: steadier than wall-clock when other jobs share the machine).
+// Adaptive also runs at each threshold of --thresholds. threads renders SCENE at its camera's size
+// on 1 ... --max-threads threads.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <ctime>
 #include <exception>
 #include <fstream>
 #include <iostream>
@@ -92,21 +95,24 @@ struct Study {
     s.aa = pattern;
     s.spp = spp;
     s.aaThreshold = threshold;
-    double mse = 0.0, best = 1e30;
+    double mse = 0.0, best = 1e30, bestCpu = 1e30;
     std::uint64_t primary = 0, total = 0;
     for (int r = 0; r < repeats; ++r) {
       s.seed = std::uint64_t(r + 1);
+      const std::clock_t cpu0 = std::clock();  // the process's CPU time, all threads together
       const RenderResult result = render(scene, geometry, s);
+      bestCpu = std::min(bestCpu, double(std::clock() - cpu0) / CLOCKS_PER_SEC);
       mse += squaredError(result.image, reference) / repeats;
       best = std::min(best, result.seconds);
       primary = result.rays.primary;
       total = result.rays.total();
     }
     const double pixels = double(reference.rgb.size());
-    out << patternName(pattern) << ',' << spp << ',' << threshold << ',' << best << ','
-        << std::sqrt(mse) << ',' << double(primary) / pixels << ',' << total << '\n';
-    std::fprintf(stderr, "%-8s spp %4d thr %.3f: %.4f s, RMSE %.5f, %.1f samples/pixel\n",
-                 patternName(pattern), spp, threshold, best, std::sqrt(mse),
+    out << patternName(pattern) << ',' << spp << ',' << threshold << ',' << best << ',' << bestCpu
+        << ',' << std::sqrt(mse) << ',' << double(primary) / pixels << ',' << total << '\n';
+    std::fprintf(stderr,
+                 "%-8s spp %4d thr %.3f: %.4f s (%.4f CPU s), RMSE %.5f, %.1f samples/pixel\n",
+                 patternName(pattern), spp, threshold, best, bestCpu, std::sqrt(mse),
                  double(primary) / pixels);
   }
 };
@@ -125,7 +131,7 @@ void convergence(const Args& a, const Scene& scene, const SceneGeometry& geometr
   if (const auto png = a.options.find("--reference-image"); png != a.options.end())
     writeImage(png->second, reference.image);
   std::ofstream out(a.out);
-  out << "pattern,spp,threshold,seconds,rmse,samples_per_pixel,rays\n";
+  out << "pattern,spp,threshold,seconds,cpu_seconds,rmse,samples_per_pixel,rays\n";
   Study study{scene, geometry, base, reference.image, int(a.number("--repeats", 3)), out};
   const int maxSpp = int(a.number("--max-spp", 256));
   const float defaultThreshold = RenderSettings{}.aaThreshold;

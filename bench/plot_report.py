@@ -1,0 +1,325 @@
+#!/usr/bin/env python3
+"""Plots and docs/performance.md from the measurements bench/report.sh collected.
+
+Usage: plot_report.py DATA_DIR DOCS_DIR  (the environment gives MACHINE, DATE, COMMAND, RUNTIME)
+
+DATA_DIR holds build.json and trace.json (kdtrace_bench, Google Benchmark JSON), convergence.csv and
+threads.csv (aa_study). Slopes are least-squares fits of log RMSE against log samples (or time).
+"""
+import csv
+import json
+import math
+import os
+import re
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+DATA, DOCS = sys.argv[1], sys.argv[2]
+MACHINE = os.environ.get("MACHINE", "unknown")
+DATE = os.environ.get("DATE", "unknown")
+COMMAND = os.environ.get("COMMAND", "bench/report.sh")
+RUNTIME = os.environ.get("RUNTIME", "?")
+IMAGES = os.path.join(DOCS, "images")
+STAMP = f"{MACHINE}, {DATE}, `{COMMAND}`"
+PATTERNS = ["grid", "jitter", "random", "sobol", "adaptive"]
+
+
+def stamp(fig, extra=""):
+    fig.text(0.01, 0.005, f"{MACHINE} | {DATE} | {COMMAND}{extra}", fontsize=6, color="gray")
+
+
+def save(fig, name):
+    fig.tight_layout(rect=(0, 0.03, 1, 1))
+    fig.savefig(os.path.join(IMAGES, name), dpi=110)
+    plt.close(fig)
+    return f"images/{name}"
+
+
+def fit_slope(xs, ys):
+    lx, ly = [math.log(x) for x in xs], [math.log(y) for y in ys]
+    mx, my = sum(lx) / len(lx), sum(ly) / len(ly)
+    sxx = sum((a - mx) ** 2 for a in lx)
+    return sum((a - mx) * (b - my) for a, b in zip(lx, ly)) / sxx if sxx > 0 else float("nan")
+
+
+def interpolate_loglog(xs, ys, y_target):
+    """x where the piecewise log-log curve (x increasing) first reaches y <= y_target, or None."""
+    for i in range(len(xs)):
+        if ys[i] <= y_target:
+            if i == 0:
+                return xs[0] if ys[0] == y_target else None
+            a = (math.log(y_target) - math.log(ys[i - 1])) / (math.log(ys[i]) - math.log(ys[i - 1]))
+            return math.exp(math.log(xs[i - 1]) + a * (math.log(xs[i]) - math.log(xs[i - 1])))
+    return None
+
+
+def value_at_loglog(xs, ys, x):
+    """y of the piecewise log-log curve at x, or None outside its range."""
+    for i in range(1, len(xs)):
+        if xs[i - 1] <= x <= xs[i]:
+            a = (math.log(x) - math.log(xs[i - 1])) / (math.log(xs[i]) - math.log(xs[i - 1]))
+            return math.exp(math.log(ys[i - 1]) + a * (math.log(ys[i]) - math.log(ys[i - 1])))
+    return None
+
+
+def load_benchmarks(name):
+    path = os.path.join(DATA, name)
+    if not os.path.exists(path):
+        return []
+    with open(path) as f:
+        return [b for b in json.load(f)["benchmarks"] if b.get("run_type", "iteration") == "iteration"
+                and not b.get("error_occurred")]
+
+
+def build_section():
+    runs = load_benchmarks("build.json")
+    if not runs:
+        return "### Build time\n\nNot measured: kdtrace_bench produced no build figures (assets missing?).\n"
+    series = {}
+    for b in runs:
+        m = re.match(r"Build/(\w+)/(\d+)/(\d+)", b["name"])
+        if m:
+            key = (m.group(1), int(m.group(3)))
+            series.setdefault(key, {})[int(b["tris"])] = b["real_time"]  # ms (manual time)
+    fig, ax = plt.subplots(figsize=(6, 4.2))
+    rows = []
+    for (accel, threads), pts in sorted(series.items()):
+        xs = sorted(pts)
+        ax.loglog(xs, [pts[x] for x in xs], "o-", label=f"{accel}, {threads} thread(s)")
+        rows.append(f"| {accel} | {threads} | " + " | ".join(f"{pts[x]:.0f}" for x in xs) +
+                    f" | {fit_slope(xs, [pts[x] for x in xs]):.2f} |")
+    ax.set_xlabel("triangles (first n of the 15-bunny grid)")
+    ax.set_ylabel("build time [ms]")
+    ax.set_title("Acceleration structure build time")
+    ax.grid(True, which="both", alpha=0.3)
+    ax.legend(fontsize=8)
+    stamp(fig, " (kdtrace_bench --benchmark_filter=^Build/)")
+    img = save(fig, "perf-build.png")
+    sizes = sorted({n for pts in series.values() for n in pts})
+    head = "| accelerator | threads | " + " | ".join(f"{n:,}" for n in sizes) + " | log-log slope |"
+    sep = "|---|---|" + "---|" * len(sizes) + "---|"
+    return ("### Build time against triangle count\n\n"
+            f"![build time]({img})\n\n*{STAMP}; `kdtrace_bench --benchmark_filter=^Build/`.*\n\n"
+            "Build time in ms (one build each, Google Benchmark manual time):\n\n" +
+            "\n".join([head, sep] + rows) + "\n")
+
+
+def trace_section():
+    runs = load_benchmarks("trace.json")
+    if not runs:
+        return "### Traversal speed\n\nNot measured: kdtrace_bench produced no trace figures.\n"
+    best = {}
+    for b in runs:
+        m = re.match(r"Trace/(\w+)/(\w+)/(\w+)/(\d+)", b["name"])
+        if m and "Mrays/s" in b:
+            key = (m.group(1), m.group(2), m.group(3))
+            # Per CPU-second: one thread, so it is the wall-clock rate on an idle machine, and it
+            # does not sink when other jobs take the core.
+            cpu_rate = b["Mrays/s"] * b["real_time"] / b["cpu_time"]
+            old = best.get(key, (0.0, 0.0))
+            best[key] = (max(old[0], b["Mrays/s"]), max(old[1], cpu_rate))
+    accels = sorted({k[0] for k in best})
+    groups = sorted({(k[1], k[2]) for k in best})
+    fig, ax = plt.subplots(figsize=(7, 4.2))
+    width = 0.8 / len(accels)
+    for i, accel in enumerate(accels):
+        ax.bar([g + i * width for g in range(len(groups))],
+               [best.get((accel, s, k), (0.0, 0.0))[1] for s, k in groups], width, label=accel)
+    ax.set_xticks([g + 0.4 - width / 2 for g in range(len(groups))])
+    ax.set_xticklabels([f"{s}\n{k}" for s, k in groups], fontsize=8)
+    ax.set_ylabel("Mrays per CPU-second (1 thread, best repetition)")
+    ax.set_title("Traversal speed on the same rays")
+    ax.legend()
+    stamp(fig, " (kdtrace_bench --benchmark_filter=^Trace/.../1/)")
+    img = save(fig, "perf-trace.png")
+    head = ("| scene | rays | " + " | ".join(f"{a} Mrays/s (wall) | {a} Mrays/CPU-s" for a in accels) +
+            (" | kd-tree / Embree (CPU) |" if "embree" in accels else " |"))
+    sep = "|---|---|" + "---|---|" * len(accels) + ("---|" if "embree" in accels else "")
+    rows = []
+    for s, k in groups:
+        cells = [f"{best[(a, s, k)][0]:.2f} | {best[(a, s, k)][1]:.2f}" if (a, s, k) in best else "- | -"
+                 for a in accels]
+        ratio = ""
+        if "embree" in accels and "kdtree" in accels:
+            ratio = f" {best[('kdtree', s, k)][1] / best[('embree', s, k)][1]:.2f} |"
+        rows.append(f"| {s} | {k} | " + " | ".join(cells) + " |" + ratio)
+    return ("### Rays per second against Embree\n\n"
+            f"![traversal]({img})\n\n*{STAMP}; `kdtrace_bench --benchmark_filter=^Trace/.*/1/`"
+            " (one thread). The benchmark's own figure is wall-clock Mrays/s; on this shared machine"
+            " the per-CPU-second rate is the steadier one and is what the plot shows.*\n\n" + "\n".join([head, sep] + rows) + "\n")
+
+
+def load_convergence():
+    rows = []
+    with open(os.path.join(DATA, "convergence.csv")) as f:
+        for r in csv.DictReader(f):
+            rows.append({"pattern": r["pattern"], "spp": int(r["spp"]), "threshold": float(r["threshold"]),
+                         "seconds": float(r["cpu_seconds"]), "wall": float(r["seconds"]), "rmse": float(r["rmse"]),
+                         "spp_used": float(r["samples_per_pixel"])})
+    return rows
+
+
+def convergence_section(default_threshold):
+    rows = load_convergence()
+    curves = {}
+    for r in rows:
+        if r["pattern"] != "adaptive" or abs(r["threshold"] - default_threshold) < 1e-6:
+            curves.setdefault(r["pattern"], []).append(r)
+    for c in curves.values():
+        c.sort(key=lambda r: r["spp"])
+    fig, (ax1, ax2) = plt.subplots(1, 2, figsize=(11, 4.5))
+    slopes = {}
+    for p in PATTERNS:
+        c = curves[p]
+        ax1.loglog([r["spp_used"] for r in c], [r["rmse"] for r in c], "o-", label=p)
+        ax2.loglog([r["seconds"] for r in c], [r["rmse"] for r in c], "o-", label=p)
+        fit = [r for r in c if r["spp"] >= 4]
+        slopes[p] = (fit_slope([r["spp_used"] for r in fit], [r["rmse"] for r in fit]),
+                     fit_slope([r["seconds"] for r in fit], [r["rmse"] for r in fit]))
+    for t in sorted({r["threshold"] for r in rows if r["pattern"] == "adaptive"} - {default_threshold}):
+        c = sorted([r for r in rows if r["pattern"] == "adaptive" and r["threshold"] == t],
+                   key=lambda r: r["spp"])
+        ax2.loglog([r["seconds"] for r in c], [r["rmse"] for r in c], "x:", alpha=0.6,
+                   label=f"adaptive, threshold {t:g}")
+    xs = [1, max(r["spp"] for r in rows)]
+    y0 = curves["random"][0]["rmse"]
+    ax1.loglog(xs, [y0 * x ** -0.5 for x in xs], "--", color="gray", lw=0.8, label="N^-1/2")
+    ax1.loglog(xs, [y0 * x ** -0.75 for x in xs], ":", color="gray", lw=0.8, label="N^-3/4")
+    ax1.set_xlabel("primary samples per pixel (adaptive: average used)")
+    ax2.set_xlabel("render time [CPU s, all threads]")
+    for ax in (ax1, ax2):
+        ax.set_ylabel("RMSE to the reference")
+        ax.grid(True, which="both", alpha=0.3)
+        ax.legend(fontsize=7)
+    ax1.set_title("Error against samples, scenes/edges.json 128x96")
+    ax2.set_title("Error against time")
+    stamp(fig, " (aa_study convergence scenes/edges.json)")
+    img = save(fig, "perf-aa-convergence.png")
+
+    jitter16 = next(r for r in curves["jitter"] if r["spp"] == 16)
+    target_rmse, budget = jitter16["rmse"], jitter16["seconds"]
+    eq_error, eq_time = [], []
+    for p in PATTERNS:
+        c = curves[p]
+        t = interpolate_loglog([r["seconds"] for r in c], [r["rmse"] for r in c], target_rmse)
+        n = interpolate_loglog([r["spp_used"] for r in c], [r["rmse"] for r in c], target_rmse)
+        eq_error.append((p, t, n))
+        by_time = sorted(c, key=lambda r: r["seconds"])
+        eq_time.append((p, value_at_loglog([r["seconds"] for r in by_time], [r["rmse"] for r in by_time],
+                                           budget)))
+    # Samples needed to reach random sampling's RMSE at 16, 64 and 256 spp.
+    sample_rows = []
+    for n in (16, 64, 256):
+        rr = next((r for r in curves["random"] if r["spp"] == n), None)
+        if not rr:
+            continue
+        cells = []
+        for p in ("grid", "jitter", "sobol"):
+            c = curves[p]
+            need = interpolate_loglog([r["spp"] for r in c], [r["rmse"] for r in c], rr["rmse"])
+            cells.append(f"{need:.1f} ({n / need:.1f}x fewer)" if need else "not reached")
+        sample_rows.append(f"| {n} | {rr['rmse']:.5f} | " + " | ".join(cells) + " |")
+
+    adaptive_time = next(t for p, t, _ in eq_error if p == "adaptive")
+    target1 = adaptive_time is not None and adaptive_time <= 0.5 * budget
+    ratios = []
+    for n in (16, 64, 256):
+        rr = next((r for r in curves["random"] if r["spp"] == n), None)
+        if not rr:
+            continue
+        needs = [interpolate_loglog([r["spp"] for r in curves[p]], [r["rmse"] for r in curves[p]],
+                                    rr["rmse"]) for p in ("jitter", "sobol")]
+        ratios.append(max((n / need for need in needs if need), default=0.0))
+    target2 = all(r >= 2.0 for r in ratios)
+
+    out = ["### Render time against error, per anti-aliasing pattern\n",
+           "Scene `scenes/edges.json` (a checkerboard at grazing angles behind a fan of thin boxes, "
+           "hard shadows), 128x96, reference 1024-spp jittered with its own seed. RMSE over pixels "
+           "and channels, root of the mean squared error over 3 seeds; time the fastest of the 3 "
+           f"renders, in CPU seconds of the process (all render threads together; on this shared machine they are steadier than wall-clock seconds, which aa_study also records in convergence.csv). Adaptive uses threshold {default_threshold:g} (the default) unless labelled.\n",
+           "![reference](images/perf-edges-reference.png)\n",
+           f"![convergence]({img})\n", f"*{STAMP}; `aa_study convergence scenes/edges.json`.*\n",
+           "Fitted log-log slopes (points with spp >= 4):\n",
+           "| pattern | RMSE vs samples | RMSE vs time |", "|---|---|---|"]
+    out += [f"| {p} | {slopes[p][0]:.2f} | {slopes[p][1]:.2f} |" for p in PATTERNS]
+    out += ["", f"**Equal error**: time to reach 16-spp jittered RMSE ({target_rmse:.5f}, "
+            f"{budget * 1e3:.1f} ms), by interpolation along each curve:\n",
+            "| pattern | time [ms] | vs jitter 16 | samples/pixel | vs 16 |", "|---|---|---|---|---|"]
+    for p, t, n in eq_error:
+        out.append(f"| {p} | {t * 1e3:.1f} | {t / budget:.2f}x | {n:.1f} | {n / 16:.2f}x |"
+                   if t and n else f"| {p} | not reached in the measured range | | | |")
+    out += ["", f"**Equal time**: RMSE within 16-spp jittered's time ({budget * 1e3:.1f} ms):\n",
+            "| pattern | RMSE | vs jitter 16 |", "|---|---|---|"]
+    for p, e in eq_time:
+        out.append(f"| {p} | {e:.5f} | {e / target_rmse:.2f}x |" if e else f"| {p} | outside the measured range | |")
+    out += ["", "**Samples to reach random sampling's RMSE** (log-log interpolation):\n",
+            "| random spp | random RMSE | grid | jitter | sobol |", "|---|---|---|---|---|"] + sample_rows
+    out += ["", "**Targets**:\n",
+            f"- Adaptive reaches 16-spp jittered RMSE in <= 0.5x its time: "
+            f"{'met' if target1 else 'NOT met'} ("
+            + (f"{adaptive_time / budget:.2f}x" if adaptive_time else "not reached") + ").",
+            f"- Stratified or low-discrepancy sampling reaches random's RMSE with >= 2x fewer samples "
+            f"(at 16, 64 and 256 random spp, the better of jitter and sobol): "
+            f"{'met' if target2 else 'NOT met'} (" + ", ".join(f"{r:.1f}x" for r in ratios) + ").\n"]
+    return "\n".join(out)
+
+
+def threads_section():
+    with open(os.path.join(DATA, "threads.csv")) as f:
+        rows = [(int(r["threads"]), float(r["seconds"])) for r in csv.DictReader(f)]
+    fig, ax = plt.subplots(figsize=(5.5, 4))
+    ts = [t for t, _ in rows]
+    ax.plot(ts, [rows[0][1] / s for _, s in rows], "o-", label="measured")
+    ax.plot(ts, ts, "--", color="gray", label="linear")
+    ax.set_xlabel("threads")
+    ax.set_ylabel("speed-up over 1 thread")
+    ax.set_title("Thread scaling, scenes/default.json 800x600, 1 spp")
+    ax.grid(True, alpha=0.3)
+    ax.legend()
+    stamp(fig, " (aa_study threads scenes/default.json)")
+    img = save(fig, "perf-threads.png")
+    table = ["| threads | time [s] | speed-up |", "|---|---|---|"]
+    table += [f"| {t} | {s:.3f} | {rows[0][1] / s:.2f} |" for t, s in rows]
+    return ("### Thread scaling\n\n"
+            f"![threads]({img})\n\n*{STAMP}; `aa_study threads scenes/default.json`, fastest of 3.* "
+            "The machine is shared, so the figures at the higher thread counts are lower bounds.\n\n" +
+            "\n".join(table) + "\n")
+
+
+def exactness_section():
+    path = os.path.join(DOCS, "exactness.md")
+    if not os.path.exists(path):
+        return "### Intersection variants\n\nNot yet measured (docs/exactness.md does not exist).\n"
+    lines = open(path).read().splitlines()
+    start = next((i for i, l in enumerate(lines) if l.startswith("|")), None)
+    if start is None:
+        return "### Intersection variants\n\nNot yet measured (docs/exactness.md has no table).\n"
+    end = start
+    while end < len(lines) and lines[end].startswith("|"):
+        end += 1
+    return ("### Intersection variants: speed and error\n\n"
+            "The first table of [exactness.md](exactness.md), copied when this report ran:\n\n" +
+            "\n".join(lines[start:end]) + "\n")
+
+
+def main():
+    os.makedirs(IMAGES, exist_ok=True)
+    default_threshold = float(os.environ.get("AA_THRESHOLD", "0.05"))
+    parts = ["# Performance\n",
+             f"Written by `bench/report.sh` (plots by `bench/plot_report.py`) on {MACHINE}, {DATE}; "
+             f"the whole report took {RUNTIME} s. The machine was shared with other jobs, so times "
+             "are the fastest of several runs and still carry some noise. Regenerate with "
+             "`bench/report.sh`.\n",
+             "## Sampling: speed against error\n", convergence_section(default_threshold),
+             "## Thread scaling\n", threads_section(),
+             "## Acceleration structure\n", build_section(), trace_section(),
+             "## Ray/triangle tests\n", exactness_section()]
+    with open(os.path.join(DOCS, "performance.md"), "w") as f:
+        f.write("\n".join(parts))
+
+
+main()
