@@ -79,7 +79,47 @@ float srgbToLinear(float c) {
   return c <= 0.04045f ? c / 12.92f : std::pow((c + 0.055f) / 1.055f, 2.4f);
 }
 
+float srgbEncode(float c) {
+  c = std::clamp(c, 0.0f, 1.0f);
+  return c <= 0.0031308f ? 12.92f * c : 1.055f * std::pow(c, 1.0f / 2.4f) - 0.055f;
+}
+
 }  // namespace
+
+glm::vec2 meanMetallicRoughness(const std::vector<unsigned char>& pixels, int width, int height,
+                                int components, int bits, const std::string& where) {
+  const std::size_t texels = std::size_t(std::max(width, 0)) * std::size_t(std::max(height, 0));
+  const std::size_t bytes = bits == 16 ? 2 : 1;
+  if (texels == 0 || components < 1 || components > 4 || (bits != 8 && bits != 16) ||
+      pixels.size() != texels * std::size_t(components) * bytes)
+    throw InputError(where, "metallic-roughness image has an unsupported layout");
+  // Grey images carry the same value in every channel.
+  const std::size_t g = components >= 3 ? 1 : 0, b = components >= 3 ? 2 : 0;
+  const auto value = [&](std::size_t i, std::size_t c) {
+    const std::size_t at = (i * std::size_t(components) + c) * bytes;
+    if (bytes == 1) return double(pixels[at]) / 255.0;
+    std::uint16_t v;
+    std::memcpy(&v, &pixels[at], 2);
+    return double(v) / 65535.0;
+  };
+  double metallic = 0.0, roughness = 0.0;
+  for (std::size_t i = 0; i < texels; ++i) {
+    metallic += value(i, b);
+    roughness += value(i, g);
+  }
+  return {float(metallic / double(texels)), float(roughness / double(texels))};
+}
+
+glm::vec2 meanMetallicRoughness(const Texture& t) {
+  if (t.texels.empty()) return glm::vec2(1.0f);
+  double metallic = 0.0, roughness = 0.0;
+  for (const glm::vec3& c : t.texels) {
+    metallic += srgbEncode(c.b);
+    roughness += srgbEncode(c.g);
+  }
+  const double n = double(t.texels.size());
+  return {float(metallic / n), float(roughness / n)};
+}
 
 std::uint64_t encodedImagePixels(const std::vector<unsigned char>& b) {
   const auto be16 = [&](std::size_t i) { return std::uint64_t(b[i]) << 8 | b[i + 1]; };

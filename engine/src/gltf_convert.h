@@ -41,6 +41,14 @@ struct PbrMaterial {
 /// Whitted mirror is perfectly sharp.
 Material phongFromPbr(const PbrMaterial& pbr);
 
+/// Means of the blue (metallic) and green (roughness) channels of a metallicRoughnessTexture, as
+/// stored: (metallic, roughness) in [0, 1]. These maps hold linear data, not sRGB colour. The first
+/// form takes decoded 8/16-bit pixels (as textureFromPixels), the second a Texture from
+/// readTexture, whose sRGB decoding of integer formats it undoes.
+glm::vec2 meanMetallicRoughness(const std::vector<unsigned char>& pixels, int width, int height,
+                                int components, int bits, const std::string& where);
+glm::vec2 meanMetallicRoughness(const Texture& decoded);
+
 /// Width × height read from a PNG, JPEG, BMP or GIF header, or 0 for another format: lets a loader
 /// refuse an absurd image before a decoder allocates for it.
 std::uint64_t encodedImagePixels(const std::vector<unsigned char>& bytes);

@@ -14,6 +14,7 @@
 #include "gltf_convert.h"
 #include "gltf_file_guard.h"
 #include "kdtrace/error.h"
+#include "kdtrace/image_io.h"
 #include "mesh_file.h"
 #include "scene_assembly.h"
 
@@ -254,13 +255,14 @@ class Importer {
       for (std::size_t i = 0; i < vn.count; ++i)
         mesh.normals.push_back({vn.component(i, 0), vn.component(i, 1), vn.component(i, 2)});
     }
-    if (const int t = attribute(p, "TEXCOORD_0"); t >= 0) {
+    const std::string uvSet = "TEXCOORD_" + std::to_string(texCoordSet(p));
+    if (const int t = attribute(p, uvSet.c_str()); t >= 0) {
       const AccessorView vt =
-          view(t, w + " TEXCOORD_0",
+          view(t, w + " " + uvSet,
                {TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE,
                 TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT},
                TINYGLTF_TYPE_VEC2);
-      if (vt.count != vp.count) fail(w + ": TEXCOORD_0 count differs from POSITION count");
+      if (vt.count != vp.count) fail(w + ": " + uvSet + " count differs from POSITION count");
       // glTF puts v = 0 at the top row of the image; Texture puts v = 1 there.
       for (std::size_t i = 0; i < vt.count; ++i)
         mesh.uvs.push_back({vt.component(i, 0), 1.0f - vt.component(i, 1)});
@@ -270,6 +272,45 @@ class Importer {
     transformMesh(mesh, world, where_);
     finishMesh(mesh, import_.load, scene_.loadStats, where_);
     scene_.meshes.push_back(std::move(mesh));
+  }
+
+  /// The UV set the primitive's base colour texture reads (its texCoord), else 0.
+  int texCoordSet(const tinygltf::Primitive& p) const {
+    if (import_.materialOverride >= 0 || p.material < 0 ||
+        std::size_t(p.material) >= model_.materials.size())
+      return 0;
+    const tinygltf::TextureInfo& t =
+        model_.materials[std::size_t(p.material)].pbrMetallicRoughness.baseColorTexture;
+    return t.index >= 0 && t.texCoord > 0 ? t.texCoord : 0;
+  }
+
+  /// Scales the metallic and roughness factors by the means of the metallicRoughnessTexture's
+  /// blue and green channels (docs/scene-format.md explains why a mean).
+  void applyMetallicRoughnessTexture(const tinygltf::Material& g, PbrMaterial& pbr) const {
+    const int index = g.pbrMetallicRoughness.metallicRoughnessTexture.index;
+    if (index < 0) return;
+    if (std::size_t(index) >= model_.textures.size())
+      fail("texture index " + std::to_string(index) + " out of range");
+    const int source = model_.textures[std::size_t(index)].source;
+    if (source < 0 || std::size_t(source) >= model_.images.size())
+      fail("textures[" + std::to_string(index) + "]: image index out of range");
+    const tinygltf::Image& image = model_.images[std::size_t(source)];
+    glm::vec2 mean;
+    if (!image.uri.empty()) {
+      const fs::path path = file_.parent_path() / decodeUri(image.uri);
+      try {
+        requireRegularFile(path);
+        mean = meanMetallicRoughness(readTexture(path));
+      } catch (const InputError& e) {
+        fail("images[" + std::to_string(source) + "]: " + e.what());
+      }
+    } else {
+      const tinygltf::Image d = decodeImage(image, source, where_);
+      mean = meanMetallicRoughness(d.image, d.width, d.height, d.component, d.bits,
+                                   where_ + ": images[" + std::to_string(source) + "]");
+    }
+    pbr.metallic *= mean.x;
+    pbr.roughness *= mean.y;
   }
 
   std::vector<glm::uvec3> triangles(const tinygltf::Primitive& p, int mode, std::size_t vertices,
@@ -320,6 +361,7 @@ class Importer {
       pbr.transmission = float(t->second.Get("transmissionFactor").GetNumberAsDouble());
     if (const auto i = g.extensions.find("KHR_materials_ior"); i != g.extensions.end())
       if (i->second.Has("ior")) pbr.ior = float(i->second.Get("ior").GetNumberAsDouble());
+    applyMetallicRoughnessTexture(g, pbr);
     Material m = phongFromPbr(pbr);
     m.name = g.name.empty() ? w : g.name;
     applyExtras(m, g.extras, w + ".extras");

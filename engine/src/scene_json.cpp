@@ -11,9 +11,12 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "json_parts.h"
+#include "json_reader.h"
 #include "kdtrace/error.h"
 #include "mesh_file.h"
 #include "mesh_utils.h"
+#include "procedural_texture.h"
 #include "scene_assembly.h"
 #include "shapes.h"
 
@@ -22,91 +25,8 @@ namespace {
 
 namespace fs = std::filesystem;
 using json = nlohmann::json;
-
-/// Typed, range-checked access to JSON values. `where` is the key path used in messages.
-class Reader {
- public:
-  explicit Reader(std::string file) : file_(std::move(file)) {}
-  const std::string& file() const { return file_; }
-
-  [[noreturn]] void fail(const std::string& where, const std::string& what) const {
-    throw InputError(file_, where + ": " + what);
-  }
-
-  /// `j` must be an object whose keys are all in `allowed`.
-  void keys(const json& j, const std::string& where,
-            std::initializer_list<std::string_view> allowed) const {
-    if (!j.is_object()) fail(where, "expected an object, got " + std::string(j.type_name()));
-    for (const auto& [key, value] : j.items())
-      if (std::find(allowed.begin(), allowed.end(), key) == allowed.end())
-        fail(where, "unknown key \"" + key + "\"");
-  }
-
-  static std::string at(const std::string& where, const std::string& key) {
-    return where.empty() ? key : where + "." + key;
-  }
-
-  float number(const json& j, const std::string& where) const {
-    if (!j.is_number()) fail(where, "expected a number, got " + std::string(j.type_name()));
-    const float v = j.get<float>();
-    if (!std::isfinite(v)) fail(where, "number is not finite (or too large for a float)");
-    return v;
-  }
-
-  int integer(const json& j, const std::string& where) const {
-    if (!j.is_number_integer())
-      fail(where, "expected an integer, got " + std::string(j.type_name()));
-    const auto v = j.get<std::int64_t>();
-    if (v < -(1ll << 31) || v >= (1ll << 31)) fail(where, "integer out of range");
-    return int(v);
-  }
-
-  std::string string(const json& j, const std::string& where) const {
-    if (!j.is_string()) fail(where, "expected a string, got " + std::string(j.type_name()));
-    return j.get<std::string>();
-  }
-
-  template <int N>
-  glm::vec<N, float> vec(const json& j, const std::string& where) const {
-    if (!j.is_array() || j.size() != N)
-      fail(where, "expected an array of " + std::to_string(N) + " numbers");
-    glm::vec<N, float> v;
-    for (int i = 0; i < N; ++i) v[i] = number(j[i], where + "[" + std::to_string(i) + "]");
-    return v;
-  }
-
-  /// An RGB triple, or one number for grey; every channel must be in [lo, hi].
-  glm::vec3 colour(const json& j, const std::string& where, float lo = 0.0f,
-                   float hi = std::numeric_limits<float>::infinity()) const {
-    if (!j.is_number() && !j.is_array())
-      fail(where, "expected a number or an array of 3 numbers, got " + std::string(j.type_name()));
-    const glm::vec3 c = j.is_number() ? glm::vec3(number(j, where)) : vec<3>(j, where);
-    for (int i = 0; i < 3; ++i)
-      if (!(c[i] >= lo && c[i] <= hi))
-        fail(where, "channel " + std::to_string(i) + " = " + std::to_string(c[i]) +
-                        " is outside [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
-    return c;
-  }
-
-  /// A number, or a vec3 (for scale and size).
-  glm::vec3 numberOrVec3(const json& j, const std::string& where) const {
-    return j.is_number() ? glm::vec3(number(j, where)) : vec<3>(j, where);
-  }
-
-  const json& required(const json& obj, const std::string& key, const std::string& where) const {
-    const auto it = obj.find(key);
-    if (it == obj.end()) fail(where, "missing required key \"" + key + "\"");
-    return *it;
-  }
-
- private:
-  std::string file_;
-};
-
-const json* find(const json& obj, const char* key) {
-  const auto it = obj.find(key);
-  return it == obj.end() ? nullptr : &*it;
-}
+using jsonscene::find;
+using jsonscene::Reader;
 
 json parseFile(const fs::path& file) {
   std::ifstream in(file, std::ios::binary);
@@ -174,6 +94,29 @@ Light readLight(const Reader& r, const json& j, const std::string& w) {
   return l;
 }
 
+/// {"checker": {"squares": n, "colours": [rgb, rgb]}}: a procedural texture, made once per scene
+/// for each distinct checker.
+int readChecker(const Reader& r, Scene& scene, const json& j, const std::string& w) {
+  r.keys(j, w, {"checker"});
+  const json& c = r.required(j, "checker", w);
+  const std::string wc = w + ".checker";
+  r.keys(c, wc, {"squares", "colours"});
+  int squares = 8;
+  if (const json* v = find(c, "squares")) squares = r.integer(*v, wc + ".squares");
+  if (squares < 1 || squares > 256) r.fail(wc + ".squares", "must be in [1, 256]");
+  glm::vec3 a(0.9f), b(0.1f);
+  if (const json* v = find(c, "colours")) {
+    if (!v->is_array() || v->size() != 2) r.fail(wc + ".colours", "expected two colours");
+    a = r.colour((*v)[0], wc + ".colours[0]");
+    b = r.colour((*v)[1], wc + ".colours[1]");
+  }
+  Texture t = makeCheckerTexture(squares, 16, a, b);
+  for (std::size_t i = 0; i < scene.textures.size(); ++i)
+    if (scene.textures[i].name == t.name && scene.textures[i].texels == t.texels) return int(i);
+  scene.textures.push_back(std::move(t));
+  return int(scene.textures.size()) - 1;
+}
+
 Material readMaterial(const Reader& r, Scene& scene, const json& j, const std::string& w,
                       const fs::path& folder) {
   r.keys(j, w, {"ka", "kd", "ks", "shininess", "kr", "kt", "ior", "diffuse_texture"});
@@ -191,7 +134,9 @@ Material readMaterial(const Reader& r, Scene& scene, const json& j, const std::s
     m.ior = r.number(*v, w + ".ior");
     if (!(m.ior > 0.0f)) r.fail(w + ".ior", "must be positive");
   }
-  if (const json* v = find(j, "diffuse_texture")) {
+  if (const json* v = find(j, "diffuse_texture"); v && v->is_object()) {
+    m.diffuseTexture = readChecker(r, scene, *v, w + ".diffuse_texture");
+  } else if (v) {
     const std::string path = r.string(*v, w + ".diffuse_texture");
     try {
       m.diffuseTexture = addTextureFile(scene, folder / path);
@@ -310,7 +255,9 @@ void readObject(const Reader& r, Scene& scene, const json& j, const std::string&
                 const LoadOptions& options) {
   if (!j.is_object()) r.fail(w, "expected an object, got " + std::string(j.type_name()));
   const bool isMesh = j.contains("mesh"), isShape = j.contains("shape");
-  if (isMesh == isShape) r.fail(w, "needs exactly one of \"mesh\" or \"shape\"");
+  const bool isTerrain = j.contains("terrain");
+  if (int(isMesh) + int(isShape) + int(isTerrain) != 1)
+    r.fail(w, "needs exactly one of \"mesh\", \"shape\" or \"terrain\"");
   MeshImport import;
   import.load = options;
   if (const json* t = find(j, "transform"))
@@ -333,7 +280,9 @@ void readObject(const Reader& r, Scene& scene, const json& j, const std::string&
     }
     return;
   }
-  Mesh mesh = readShape(r, j, w);
+  if (isTerrain) r.keys(j, w, {"terrain", "name", "material", "transform"});
+  Mesh mesh = isTerrain ? jsonscene::readTerrain(r, j["terrain"], w + ".terrain", folder)
+                        : readShape(r, j, w);
   if (!name.empty()) mesh.name = name;
   mesh.material = std::max(0, import.materialOverride);
   transformMesh(mesh, import.transform, r.file());
@@ -346,13 +295,15 @@ void readObject(const Reader& r, Scene& scene, const json& j, const std::string&
 Scene loadJsonScene(const fs::path& file, const LoadOptions& options) {
   const json root = parseFile(file);
   const Reader r(file.string());
-  r.keys(root, "scene", {"camera", "ambient", "background", "lights", "materials", "objects"});
+  r.keys(root, "scene",
+         {"camera", "ambient", "background", "sky", "lights", "materials", "objects"});
   const fs::path folder = file.parent_path();
   Scene scene;
   scene.source = file;
 
   if (const json* a = find(root, "ambient")) scene.ambient = r.colour(*a, "ambient");
   if (const json* b = find(root, "background")) scene.background = r.colour(*b, "background");
+  if (const json* sky = find(root, "sky")) scene.sky = jsonscene::readSky(r, *sky, folder);
   if (const json* lights = find(root, "lights")) {
     if (!lights->is_array()) r.fail("lights", "expected an array");
     for (std::size_t i = 0; i < lights->size(); ++i)

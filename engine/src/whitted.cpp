@@ -4,6 +4,7 @@
 #include <limits>
 
 #include "ray_offset.h"
+#include "sky.h"
 #include "texture_sampling.h"
 
 namespace kdtrace {
@@ -35,7 +36,8 @@ WhittedIntegrator::WhittedIntegrator(const Scene& scene, const SceneGeometry& ge
 glm::vec3 WhittedIntegrator::trace(const kdt::Ray& ray, int depth, RayCounts& counts) const {
   const kdt::Hit hit =
       geometry_.accelerator().intersect(ray, 0.0f, std::numeric_limits<float>::infinity());
-  if (!hit.valid()) return scene_.background;
+  if (!hit.valid())
+    return skyRadiance(scene_.sky, scene_.background, {ray.dir.x, ray.dir.y, ray.dir.z});
   return shade(geometry_.surface(hit), {ray.dir.x, ray.dir.y, ray.dir.z}, depth, counts);
 }
 

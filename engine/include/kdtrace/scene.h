@@ -62,6 +62,21 @@ struct Mesh {
   int material = 0;  ///< index into Scene::materials
 };
 
+/// What rays that leave the scene see (docs/scene-format.md, "sky"). Cube faces follow the OpenGL
+/// cube-map convention (face selection and (s, t) of the OpenGL 4.6 specification, table 8.19),
+/// with row 0 of each image at t = 0; the viewer draws the same faces as a GL cube map.
+struct Sky {
+  enum class Type { None, Cube, Equirect, Procedural };
+  Type type = Type::None;       ///< None: Scene::background
+  std::vector<Texture> images;  ///< Cube: +X, -X, +Y, -Y, +Z, -Z (square, one size); Equirect: one
+  glm::vec3 zenith{0.18f, 0.36f, 0.78f};        ///< Procedural: colour straight up,
+  glm::vec3 horizon{0.7f, 0.8f, 0.92f};         ///< at the horizon,
+  glm::vec3 ground{0.25f, 0.23f, 0.2f};         ///< and straight down
+  glm::vec3 sunDirection{0.0f, 0.5f, -0.866f};  ///< unit, towards the sun
+  glm::vec3 sunColour{12.0f, 11.0f, 9.0f};      ///< radiance of the sun disc
+  float sunAngularRadius = 1.5f;                ///< degrees
+};
+
 struct LoadStats {
   std::size_t degenerateTrianglesDropped = 0;
   std::size_t normalsComputed = 0;  ///< meshes whose smooth normals were computed at load
@@ -71,7 +86,8 @@ struct Scene {
   std::filesystem::path source;  ///< the file the scene came from (empty when built in code)
   Camera camera;
   glm::vec3 ambient{0.1f};
-  glm::vec3 background{0.0f};  ///< colour of rays that leave the scene (until a sky box exists)
+  glm::vec3 background{0.0f};  ///< colour of rays that leave the scene when it has no sky
+  Sky sky;
   std::vector<Light> lights;
   std::vector<Material> materials{Material{}};
   std::vector<Texture> textures;

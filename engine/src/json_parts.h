@@ -1,0 +1,20 @@
+// Readers for the parts of a JSON scene that build something beyond plain values: the sky and
+// terrain objects (docs/scene-format.md). scene_json.cpp calls them.
+#pragma once
+
+#include <filesystem>
+#include <string>
+
+#include "json_reader.h"
+#include "kdtrace/scene.h"
+
+namespace kdtrace::jsonscene {
+
+/// The top-level "sky" object; image paths are relative to `folder`.
+Sky readSky(const Reader& r, const json& j, const std::filesystem::path& folder);
+
+/// An object's "terrain" value, as a mesh in object space (before the object's transform).
+Mesh readTerrain(const Reader& r, const json& j, const std::string& where,
+                 const std::filesystem::path& folder);
+
+}  // namespace kdtrace::jsonscene

@@ -1,0 +1,87 @@
+#include <array>
+
+#include "json_parts.h"
+#include "kdtrace/image_io.h"
+#include "scene_assembly.h"
+
+namespace kdtrace::jsonscene {
+namespace {
+
+namespace fs = std::filesystem;
+
+Texture readSkyImage(const Reader& r, const json& j, const std::string& w, const fs::path& folder,
+                     Texture::Wrap wrapS, Texture::Wrap wrapT) {
+  const fs::path file = folder / r.string(j, w);
+  try {
+    requireRegularFile(file);
+    Texture t = readTexture(file);
+    t.wrapS = wrapS;
+    t.wrapT = wrapT;
+    return t;
+  } catch (const InputError& e) {
+    r.fail(w, e.what());
+  }
+}
+
+void readCubeFaces(const Reader& r, const json& j, const fs::path& folder, Sky& sky) {
+  const std::string w = "sky.faces";
+  static constexpr std::array<const char*, 6> names{"px", "nx", "py", "ny", "pz", "nz"};
+  r.keys(j, w, {"px", "nx", "py", "ny", "pz", "nz"});
+  for (const char* name : names) {
+    const std::string at = w + "." + name;
+    sky.images.push_back(readSkyImage(r, r.required(j, name, w), at, folder,
+                                      Texture::Wrap::ClampToEdge, Texture::Wrap::ClampToEdge));
+    const Texture& t = sky.images.back();
+    // An OpenGL cube map needs square faces of one size; the tracer keeps to the same rule.
+    if (t.width != t.height || t.width != sky.images.front().width)
+      r.fail(at, "cube faces must be square and all of one size (face " + std::to_string(t.width) +
+                     "x" + std::to_string(t.height) + ", first face " +
+                     std::to_string(sky.images.front().width) + ")");
+  }
+}
+
+void readProcedural(const Reader& r, const json& j, Sky& sky) {
+  const std::string w = "sky";
+  if (const json* v = find(j, "zenith")) sky.zenith = r.colour(*v, w + ".zenith");
+  if (const json* v = find(j, "horizon")) sky.horizon = r.colour(*v, w + ".horizon");
+  if (const json* v = find(j, "ground")) sky.ground = r.colour(*v, w + ".ground");
+  if (const json* v = find(j, "sun_colour")) sky.sunColour = r.colour(*v, w + ".sun_colour");
+  if (const json* v = find(j, "sun_direction")) {
+    const glm::vec3 d = r.vec<3>(*v, w + ".sun_direction");
+    if (!(glm::length(d) > 0.0f)) r.fail(w + ".sun_direction", "must not be zero");
+    sky.sunDirection = glm::normalize(d);
+  }
+  if (const json* v = find(j, "sun_size")) {
+    sky.sunAngularRadius = r.number(*v, w + ".sun_size");
+    if (!(sky.sunAngularRadius >= 0.0f && sky.sunAngularRadius <= 90.0f))
+      r.fail(w + ".sun_size", "must be in [0, 90] degrees");
+  }
+}
+
+}  // namespace
+
+Sky readSky(const Reader& r, const json& j, const fs::path& folder) {
+  if (!j.is_object()) r.fail("sky", "expected an object, got " + std::string(j.type_name()));
+  const std::string type = r.string(r.required(j, "type", "sky"), "sky.type");
+  Sky sky;
+  if (type == "cube") {
+    r.keys(j, "sky", {"type", "faces"});
+    sky.type = Sky::Type::Cube;
+    readCubeFaces(r, r.required(j, "faces", "sky"), folder, sky);
+  } else if (type == "equirect") {
+    r.keys(j, "sky", {"type", "image"});
+    sky.type = Sky::Type::Equirect;
+    sky.images.push_back(readSkyImage(r, r.required(j, "image", "sky"), "sky.image", folder,
+                                      Texture::Wrap::Repeat, Texture::Wrap::ClampToEdge));
+  } else if (type == "procedural") {
+    r.keys(j, "sky",
+           {"type", "zenith", "horizon", "ground", "sun_direction", "sun_colour", "sun_size"});
+    sky.type = Sky::Type::Procedural;
+    readProcedural(r, j, sky);
+  } else {
+    r.fail("sky.type", "unknown sky type \"" + type + "\" (cube, equirect, procedural)");
+  }
+  return sky;
+}
+
+}  // namespace kdtrace::jsonscene
