@@ -98,8 +98,11 @@ int runRender(const RenderArgs& args) {
     throw InputError(out.string(), "a --tile/--crop part is written as .exr (float, exact)");
   RenderSettings settings = args.settings;
   settings.aovs = settings.aovs && exr;
-  if (settings.width > 0 && settings.height > 0)
+  if (settings.width > 0 && settings.height > 0) {
     checkImageMemory(settings.width, settings.height, settings.aovs, exr);
+    // A bad --tile/--crop fails before the scene loads when the size is known already.
+    resolveWorkUnit(args.unit, settings.width, settings.height, settings.tileSize);
+  }
   const std::filesystem::path scenePath =
       args.scene.empty() ? defaultScenePath() : std::filesystem::path(args.scene);
   const Scene scene = loadScene(scenePath);
