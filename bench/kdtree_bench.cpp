@@ -53,6 +53,16 @@ std::vector<kdt::Triangle> bunnyGrid(const std::vector<kdt::Triangle>& bunny) {
   return tris;
 }
 
+/// The default Config, except where the environment overrides the build's binning, so that its
+/// effect on build time, SAH cost and tracing can be measured without a rebuild:
+/// KDT_BINNED_ABOVE (Config::binnedAbove) and KDT_BINS (Config::bins).
+kdt::Config benchConfig() {
+  kdt::Config config;
+  if (const char* e = std::getenv("KDT_BINNED_ABOVE")) config.binnedAbove = std::stoul(e);
+  if (const char* e = std::getenv("KDT_BINS")) config.bins = std::stoi(e);
+  return config;
+}
+
 enum class SceneId { Bunny, BunnyGrid };
 enum class RayKind { Primary, Random, Shadow };
 
@@ -85,7 +95,7 @@ Fixture& fixture(SceneId id, bool embree) {
   std::lock_guard lock(gMutex);
   Fixture& f = gFixtures[id];
   if (!f.tree) {
-    f.tree = std::make_unique<kdt::KdTree>(tris);
+    f.tree = std::make_unique<kdt::KdTree>(tris, benchConfig());
     const kdt::Aabb& box = f.tree->bounds();
     f.rays[RayKind::Primary] = primaryRays(box, 1024, 1024);
     f.rays[RayKind::Random] = randomRays(box, 1 << 20, 7);
@@ -148,6 +158,7 @@ void traceBenchmark(benchmark::State& state, SceneId scene, RayKind kind, bool e
   state.counters["Mrays/s"] = benchmark::Counter(double(rays.size()) * state.iterations() * 1e-6,
                                                  benchmark::Counter::kIsRate);
   state.counters["hit%"] = 100.0 * double(hits) / double(rays.size());
+  if (!embree) state.counters["SAH"] = f.tree->stats().sahCost;
 }
 
 /// Build of the first `range(0)` triangles of the bunny grid on `range(1)` threads.
@@ -167,10 +178,8 @@ void buildBenchmark(benchmark::State& state, bool embree) {
       continue;
     }
 #endif
-    kdt::Config config;
+    kdt::Config config = benchConfig();
     config.threads = threads;
-    if (const char* e = std::getenv("KDT_BINNED_ABOVE")) config.binnedAbove = std::stoul(e);
-    if (const char* e = std::getenv("KDT_BINS")) config.bins = std::stoi(e);
     const kdt::KdTree tree(tris, config);
     seconds = tree.stats().buildSeconds;
     state.SetIterationTime(seconds);

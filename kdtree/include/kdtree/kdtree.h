@@ -38,7 +38,8 @@ struct Config {
   /// estimates the SAH, so it is kept to the large upper nodes, where the exact planes are dense
   /// anyway; the default was measured in docs/kdtree.md (build time against SAH cost).
   std::size_t binnedAbove = 1024;
-  /// Bins per axis for binned nodes (2 to 256).
+  /// Bins per axis for binned nodes, clamped to 2..256. 32 as in Shevtsov et al.; the bins only
+  /// place the top of the tree, the exact sweep refines below binnedAbove.
   int bins = 32;
   /// Which ray/triangle test the queries use.
   TriangleTest triangleTest = TriangleTest::Watertight;
