@@ -22,6 +22,12 @@ void addRenderSettingsOptions(CLI::App& cmd, RenderSettings& s) {
                  "the full --spp")
       ->check(CLI::Range(0.0f, 1.0f))
       ->capture_default_str();
+  const std::map<std::string, PixelFilter> filters{{"box", PixelFilter::Box},
+                                                   {"tent", PixelFilter::Tent}};
+  cmd.add_option("--filter", s.filter,
+                 "Pixel filter: box (the pixel) or tent (radius one pixel, by warping the samples)")
+      ->transform(CLI::CheckedTransformer(filters, CLI::ignore_case))
+      ->default_str("box");
   cmd.add_option("--depth", s.maxDepth, "Maximum reflection/refraction depth")
       ->capture_default_str();
   cmd.add_option("--threads", s.threads, "Worker threads (0: all cores)")

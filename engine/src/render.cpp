@@ -87,7 +87,8 @@ struct TileRenderer {
   bool cancelled() const { return control.cancel && control.cancel->load(); }
 
   glm::vec3 sample(int x, int y, int s, RayCounts& counts) const {
-    const glm::vec2 o = pixelSample(settings.aa, settings.spp, settings.seed, x, y, s);
+    glm::vec2 o = pixelSample(settings.aa, settings.spp, settings.seed, x, y, s);
+    if (settings.filter == PixelFilter::Tent) o = tentWarp(o);
     ++counts.primary;
     return integrator.trace(cameraRay(frame, float(x) + o.x, float(y) + o.y), 0, counts);
   }

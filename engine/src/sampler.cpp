@@ -90,4 +90,16 @@ glm::vec2 pixelSample(AaPattern pattern, int spp, std::uint64_t seed, int x, int
   return {sx, sy};
 }
 
+namespace {
+
+float tentInverse(float u) {
+  return u < 0.5f ? std::sqrt(2.0f * u) - 1.0f : 1.0f - std::sqrt(2.0f - 2.0f * u);
+}
+
+}  // namespace
+
+glm::vec2 tentWarp(glm::vec2 p) {
+  return {0.5f + tentInverse(p.x), 0.5f + tentInverse(p.y)};
+}
+
 }  // namespace kdtrace

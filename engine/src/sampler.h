@@ -50,4 +50,9 @@ glm::uvec2 sobolOwen(std::uint32_t index, std::uint32_t seedX, std::uint32_t see
 /// always the pixel centre, whatever the pattern, so 1-spp images are the classic Whitted image.
 glm::vec2 pixelSample(AaPattern pattern, int spp, std::uint64_t seed, int x, int y, int sample);
 
+/// Warps a point of [0, 1)² to the pixel-centred tent of radius one pixel, [-0.5, 1.5)², with
+/// density (1 − |dx|)(1 − |dy|) about the centre: the inverse of the tent's distribution in each
+/// axis. The centre stays the centre.
+glm::vec2 tentWarp(glm::vec2 p);
+
 }  // namespace kdtrace

@@ -110,6 +110,35 @@ TEST(RenderAdaptive, ThresholdOutsideTheUnitIntervalIsRefused) {
     EXPECT_THROW(render(scene, geometry, adaptiveSettings(4, t)), InputError) << "threshold " << t;
 }
 
+TEST(RenderTentFilter, KeepsFlatImagesAndSoftensEdgesDeterministically) {
+  const Scene flat = edgeScene(false);
+  const SceneGeometry flatGeometry(flat, test::bruteForce());
+  RenderSettings s = adaptiveSettings(16, 0.05f);
+  s.aa = AaPattern::Jitter;
+  s.filter = PixelFilter::Tent;
+  for (const glm::vec3& c : render(flat, flatGeometry, s).image.rgb)
+    ASSERT_LT(glm::length(c - flat.background), 1e-6f) << c.x << "," << c.y << "," << c.z;
+
+  const Scene edge = edgeScene(true);
+  const SceneGeometry geometry(edge, test::bruteForce());
+  const Image tent = render(edge, geometry, s).image;
+  s.threads = 1;
+  s.tileSize = 7;
+  const Image tentOneThread = render(edge, geometry, s).image;
+  EXPECT_EQ(
+      std::memcmp(tent.rgb.data(), tentOneThread.rgb.data(), tent.rgb.size() * sizeof(glm::vec3)),
+      0);
+  s.filter = PixelFilter::Box;
+  const Image box = render(edge, geometry, s).image;
+  // The tent reaches half a pixel further: more pixels are neither fully white nor black.
+  const auto partial = [](const Image& im) {
+    int n = 0;
+    for (const glm::vec3& c : im.rgb) n += c.x > 0.01f && c.x < 0.89f;
+    return n;
+  };
+  EXPECT_GT(partial(tent), partial(box)) << "tent " << partial(tent) << " box " << partial(box);
+}
+
 /// Floor, a box in front of a shadow-casting point light, a mirror: edges, shadows and reflections.
 Scene busyScene() {
   Scene scene = test::emptyScene();

@@ -151,5 +151,25 @@ TEST(Sampler, SobolAndJitterEstimateEdgeCoverageBetterThanRandom) {
   EXPECT_LT(jitter, 0.5 * random) << "jitter " << jitter << " random " << random;
 }
 
+TEST(Sampler, TentWarpHasTheTentDensityAndKeepsTheCentre) {
+  EXPECT_EQ(tentWarp({0.5f, 0.5f}), glm::vec2(0.5f, 0.5f));
+  // 2^16 stratified u in each axis; 8 bins over the tent's support [-0.5, 1.5).
+  constexpr int kN = 1 << 16, kBins = 8;
+  int bins[kBins] = {};
+  for (int i = 0; i < kN; ++i) {
+    const float x = tentWarp({(float(i) + 0.5f) / kN, 0.5f}).x;
+    ASSERT_TRUE(x >= -0.5f && x < 1.5f) << x;
+    ++bins[int((x + 0.5f) * kBins / 2.0f)];
+  }
+  for (int b = 0; b < kBins; ++b) {
+    // The tent's mass between d0 and d1 (offsets from the centre, d in [-1, 1]).
+    const auto cdf = [](double d) {
+      return d < 0 ? 0.5 * (1 + d) * (1 + d) : 1 - 0.5 * (1 - d) * (1 - d);
+    };
+    const double d0 = -1.0 + 2.0 * b / kBins, d1 = -1.0 + 2.0 * (b + 1) / kBins;
+    EXPECT_NEAR(bins[b] / double(kN), cdf(d1) - cdf(d0), 1e-3) << "bin " << b;
+  }
+}
+
 }  // namespace
 }  // namespace kdtrace

@@ -16,9 +16,15 @@
 namespace kdtrace {
 
 /// Grid: stratum centres; Jitter: one uniform point per stratum; Random: uniform; LowDiscrepancy:
-/// Owen-scrambled Sobol points; Adaptive: 4 Sobol points, then up to spp where they disagree
-/// (Mitchell 1987). New patterns go at the end: the viewer's combo indexes this enum.
+/// Owen-scrambled Sobol points; Adaptive: 4 Sobol points, then up to spp where they or a
+/// neighbour's disagree (Mitchell 1987; docs/sampling.md). New patterns go at the end: the viewer's
+/// combo indexes this enum.
 enum class AaPattern { Grid, Jitter, Random, LowDiscrepancy, Adaptive };
+
+/// Pixel reconstruction filter. Tent (radius one pixel) is applied by filter importance sampling
+/// (Ernst et al. 2006): sample positions are warped to the tent's density and averaged with equal
+/// weights, so pixels stay independent of each other (and of threads).
+enum class PixelFilter { Box, Tent };
 
 struct TileRect {
   int x0, y0, x1, y1;  ///< half-open pixel rectangle
@@ -31,9 +37,10 @@ struct RenderSettings {
   int spp = 1;     ///< primary samples per pixel (one sample is the pixel centre, any pattern)
   AaPattern aa = AaPattern::Jitter;
   /// Adaptive only: a pixel whose first samples differ in any channel by a Mitchell contrast
-  /// (max − min) / (max + min) above this gets the full spp. 0.05 reaches 16-spp jittered error
-  /// on scenes/edges.json at under half its cost (docs/performance.md).
+  /// (max − min) / (max + min) above this gets the full spp (docs/sampling.md; its effect on
+  /// scenes/edges.json is measured in docs/performance.md).
   float aaThreshold = 0.05f;
+  PixelFilter filter = PixelFilter::Box;
   int maxDepth = 5;  ///< recursion depth of reflection/refraction rays (0: primary rays only)
   int threads = 0;   ///< 0: all hardware threads
   std::uint64_t seed = 0;
