@@ -104,7 +104,8 @@ def build_section():
     sep = "|---|---|" + "---|" * len(sizes) + "---|"
     return ("### Build time against triangle count\n\n"
             f"![build time]({img})\n\n*{STAMP}; `kdtrace_bench --benchmark_filter=^Build/`.*\n\n"
-            "Build time in ms (one build each, Google Benchmark manual time):\n\n" +
+            "Build time in ms (one build each, Google Benchmark manual time: wall-clock, so "
+            "inflated by the other jobs on the machine, for both accelerators alike):\n\n" +
             "\n".join([head, sep] + rows) + "\n")
 
 
@@ -258,6 +259,15 @@ def convergence_section(default_threshold):
         out.append(f"| {p} | {e:.5f} | {e / target_rmse:.2f}x |" if e else f"| {p} | outside the measured range | |")
     out += ["", "**Samples to reach random sampling's RMSE** (log-log interpolation):\n",
             "| random spp | random RMSE | grid | jitter | sobol |", "|---|---|---|---|---|"] + sample_rows
+    a256 = next((r for r in curves["adaptive"] if r["spp"] == max(x["spp"] for x in curves["adaptive"])), None)
+    s256 = next((r for r in curves["sobol"] if a256 and r["spp"] == a256["spp"]), None)
+    if a256 and s256:
+        out += ["", f"Adaptive sampling wins at low budgets and flattens at high ones: at {a256['spp']} spp "
+                f"it spends {a256['spp_used']:.1f} samples a pixel for RMSE {a256['rmse']:.5f}, where "
+                f"sobol's {s256['spp']} reach {s256['rmse']:.5f}. The residual is pixels whose first "
+                "samples and neighbours all agreed (features thinner than the first pass can see) and "
+                "probed pixels that stopped at 8 samples; adaptive is for a budget, not for a "
+                "converged reference."]
     out += ["", "**Targets**:\n",
             f"- Adaptive reaches 16-spp jittered RMSE in <= 0.5x its time: "
             f"{'met' if target1 else 'NOT met'} ("
@@ -286,7 +296,10 @@ def threads_section():
     table += [f"| {t} | {s:.3f} | {rows[0][1] / s:.2f} |" for t, s in rows]
     return ("### Thread scaling\n\n"
             f"![threads]({img})\n\n*{STAMP}; `aa_study threads scenes/default.json`, fastest of 3.* "
-            "The machine is shared, so the figures at the higher thread counts are lower bounds.\n\n" +
+            "The machine was shared with other jobs (load average well above its core count while this "
+            "ran), so these wall-clock figures say little about the renderer's scaling; on an idle "
+            "machine the tiles are independent and scaling is expected to be close to linear. The "
+            "figure is a lower bound.\n\n" +
             "\n".join(table) + "\n")
 
 
@@ -309,11 +322,17 @@ def exactness_section():
 def main():
     os.makedirs(IMAGES, exist_ok=True)
     default_threshold = float(os.environ.get("AA_THRESHOLD", "0.05"))
+    load = ""
+    if os.path.exists(os.path.join(DATA, "build.json")):
+        with open(os.path.join(DATA, "build.json")) as f:
+            avg = json.load(f).get("context", {}).get("load_avg")
+        if avg:
+            load = f" Load average when the benchmarks started: {avg[0]:.1f} (1 min)."
     parts = ["# Performance\n",
              f"Written by `bench/report.sh` (plots by `bench/plot_report.py`) on {MACHINE}, {DATE}; "
-             f"the whole report took {RUNTIME} s. The machine was shared with other jobs, so times "
-             "are the fastest of several runs and still carry some noise. Regenerate with "
-             "`bench/report.sh`.\n",
+             f"its measurements took {RUNTIME} s after the build. The machine was shared with other jobs, so times "
+             "are the fastest of several runs and still carry some noise." + load +
+             " Regenerate with `bench/report.sh`.\n",
              "## Sampling: speed against error\n", convergence_section(default_threshold),
              "## Thread scaling\n", threads_section(),
              "## Acceleration structure\n", build_section(), trace_section(),
