@@ -2,7 +2,9 @@
 // relative (Wächter & Binder), so the same scene at 1e-3, 1 and 1e4 gives the same picture.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdlib>
+#include <string>
 
 #include "kdtrace/image_io.h"
 #include "kdtrace/render.h"
@@ -48,9 +50,9 @@ Scene scaledScene(float s) {
   return scene;
 }
 
-std::vector<std::uint8_t> render8(float scale) {
+std::vector<std::uint8_t> render8(float scale, const AcceleratorOptions& accelerator) {
   const Scene scene = scaledScene(scale);
-  const SceneGeometry geometry(scene, test::bruteForce());
+  const SceneGeometry geometry(scene, accelerator);
   RenderSettings settings;
   settings.spp = 1;
   settings.maxDepth = 4;
@@ -62,23 +64,43 @@ std::vector<std::uint8_t> render8(float scale) {
   return bytes;
 }
 
-TEST(RenderScale, SameSceneAtScales1eMinus3And1And1e4GivesTheSame8BitImage) {
-  const std::vector<std::uint8_t> reference = render8(1.0f);
-  for (const float scale : {1e-3f, 1e4f}) {
-    const std::vector<std::uint8_t> scaled = render8(scale);
-    ASSERT_EQ(scaled.size(), reference.size());
-    // Scaling by a power of ten is not exact in binary floating point, so a value that sits on
-    // an 8-bit rounding boundary may flip by one level; acne or leaking light changes pixels by
-    // tens of levels.
-    int differing = 0, worst = 0;
-    for (std::size_t i = 0; i < reference.size(); ++i) {
-      const int diff = std::abs(int(scaled[i]) - int(reference[i]));
-      differing += diff != 0;
-      worst = std::max(worst, diff);
-    }
-    EXPECT_LE(worst, 1) << "scale " << scale;
-    EXPECT_LE(differing, int(reference.size() / 200)) << "scale " << scale;
+/// Scaling by a power of ten is not exact in binary floating point, so a value that sits on an
+/// 8-bit rounding boundary may flip by one level; acne or leaking light changes pixels by tens of
+/// levels.
+void expectSameImage(const std::vector<std::uint8_t>& reference,
+                     const std::vector<std::uint8_t>& scaled, const std::string& label) {
+  ASSERT_EQ(scaled.size(), reference.size());
+  int differing = 0, worst = 0;
+  for (std::size_t i = 0; i < reference.size(); ++i) {
+    const int diff = std::abs(int(scaled[i]) - int(reference[i]));
+    differing += diff != 0;
+    worst = std::max(worst, diff);
   }
+  EXPECT_LE(worst, 1) << label;
+  EXPECT_LE(differing, int(reference.size() / 200)) << label;
+}
+
+TEST(RenderScale, SameSceneAtScales1eMinus3And1And1e4GivesTheSame8BitImage) {
+  const std::vector<std::uint8_t> reference = render8(1.0f, test::bruteForce());
+  for (const float scale : {1e-3f, 1e4f})
+    expectSameImage(reference, render8(scale, test::bruteForce()),
+                    "scale " + std::to_string(scale));
+}
+
+/// The renderer's default accelerator, the kd-tree, with either triangle test: its secondary
+/// rays start on split planes and at triangle edges, where a traversal or a non-watertight test
+/// could lose or re-find the surface they leave.
+TEST(RenderScale, KdTreeRendersTheSameImageAsBruteForceAtEveryScale) {
+  const std::vector<std::uint8_t> reference = render8(1.0f, test::bruteForce());
+  for (const kdt::TriangleTest testKind :
+       {kdt::TriangleTest::Watertight, kdt::TriangleTest::MollerTrumbore})
+    for (const float scale : {1e-3f, 1.0f, 1e4f}) {
+      AcceleratorOptions options;
+      options.triangleTest = testKind;
+      expectSameImage(
+          reference, render8(scale, options),
+          "kd-tree, test " + std::to_string(int(testKind)) + ", scale " + std::to_string(scale));
+    }
 }
 
 }  // namespace
