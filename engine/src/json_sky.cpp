@@ -23,6 +23,35 @@ Texture readSkyImage(const Reader& r, const json& j, const std::string& w, const
   }
 }
 
+/// The face turned clockwise by `quarters` quarter turns (faces are square).
+Texture rotateClockwise(const Texture& t, int quarters) {
+  Texture out = t;
+  for (int q = 0; q < quarters; ++q) {
+    const Texture in = out;
+    const int n = in.width;
+    for (int y = 0; y < n; ++y)
+      for (int x = 0; x < n; ++x)
+        out.texels[std::size_t(y) * std::size_t(n) + std::size_t(x)] =
+            in.texels[std::size_t(n - 1 - x) * std::size_t(n) + std::size_t(y)];
+  }
+  return out;
+}
+
+/// "rotate": {"py": 90, ...}: clockwise turns of faces whose maker put their top elsewhere.
+void rotateFaces(const Reader& r, const json& j, Sky& sky) {
+  const std::string w = "sky.rotate";
+  r.keys(j, w, {"px", "nx", "py", "ny", "pz", "nz"});
+  static constexpr std::array<const char*, 6> names{"px", "nx", "py", "ny", "pz", "nz"};
+  for (std::size_t f = 0; f < 6; ++f) {
+    const json* v = find(j, names[f]);
+    if (!v) continue;
+    const int degrees = r.integer(*v, w + "." + names[f]);
+    if (degrees % 90 != 0 || degrees < 0 || degrees >= 360)
+      r.fail(w + "." + names[f], "must be 0, 90, 180 or 270");
+    sky.images[f] = rotateClockwise(sky.images[f], degrees / 90);
+  }
+}
+
 void readCubeFaces(const Reader& r, const json& j, const fs::path& folder, Sky& sky) {
   const std::string w = "sky.faces";
   static constexpr std::array<const char*, 6> names{"px", "nx", "py", "ny", "pz", "nz"};
@@ -65,9 +94,14 @@ Sky readSky(const Reader& r, const json& j, const fs::path& folder) {
   const std::string type = r.string(r.required(j, "type", "sky"), "sky.type");
   Sky sky;
   if (type == "cube") {
-    r.keys(j, "sky", {"type", "faces"});
+    r.keys(j, "sky", {"type", "faces", "left_handed", "rotate"});
     sky.type = Sky::Type::Cube;
+    if (const json* v = find(j, "left_handed")) {
+      if (!v->is_boolean()) r.fail("sky.left_handed", "expected true or false");
+      sky.leftHanded = v->get<bool>();
+    }
     readCubeFaces(r, r.required(j, "faces", "sky"), folder, sky);
+    if (const json* v = find(j, "rotate")) rotateFaces(r, *v, sky);
   } else if (type == "equirect") {
     r.keys(j, "sky", {"type", "image"});
     sky.type = Sky::Type::Equirect;

@@ -57,7 +57,7 @@ glm::vec3 skyRadiance(const Sky& sky, glm::vec3 background, glm::vec3 dir) {
   switch (sky.type) {
     case Sky::Type::Cube: {
       glm::vec2 st;
-      const int face = cubeFace(dir, st);
+      const int face = cubeFace(sky.leftHanded ? glm::vec3(dir.x, dir.y, -dir.z) : dir, st);
       // Row 0 is t = 0; Texture puts v = 1 at row 0.
       return sampleBilinear(sky.images[std::size_t(face)], {st.x, 1.0f - st.y});
     }

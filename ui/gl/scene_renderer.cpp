@@ -70,7 +70,7 @@ GLuint uploadTexture(const Texture& t) {
 }  // namespace
 
 SceneRenderer::SceneRenderer(const Scene& scene)
-    : program_(kPhongVertexShader, kPhongFragmentShader) {
+    : program_(kPhongVertexShader, kPhongFragmentShader), sky_(scene.sky) {
   for (const Mesh& mesh : scene.meshes) {
     std::vector<Vertex> vertices;
     std::vector<GLuint> indices;
@@ -152,6 +152,8 @@ void SceneRenderer::draw(const Scene& scene, const ShadingParams& params,
                float(linearToSrgb8(params.background.g)) / 255.0f,
                float(linearToSrgb8(params.background.b)) / 255.0f, 1.0f);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  sky_.draw(camera);
+  glEnable(GL_DEPTH_TEST);
   const glm::mat4 viewProjection =
       projectionMatrix(camera, depthRangeFor(scene, camera)) * viewMatrix(camera);
   glUseProgram(program_.id());

@@ -7,6 +7,7 @@
 #include <epoxy/gl.h>
 
 #include "gl/gl_program.h"
+#include "gl/sky_pass.h"
 #include "kdtrace/scene.h"
 
 namespace kdtrace::ui {
@@ -40,6 +41,7 @@ class SceneRenderer {
   void setMaterial(const Material& m) const;
 
   GlProgram program_;
+  SkyPass sky_;
   std::vector<GpuMesh> meshes_;
   std::vector<GLuint> textures_;
 };

@@ -69,6 +69,9 @@ struct Sky {
   enum class Type { None, Cube, Equirect, Procedural };
   Type type = Type::None;       ///< None: Scene::background
   std::vector<Texture> images;  ///< Cube: +X, -X, +Y, -Y, +Z, -Z (square, one size); Equirect: one
+  /// Cube: faces made for a left-handed world (Direct3D, Unity, Irrlicht): the lookup negates z, so
+  /// that +Z is the face ahead of a camera looking down -Z and no face appears mirrored.
+  bool leftHanded = false;
   glm::vec3 zenith{0.18f, 0.36f, 0.78f};        ///< Procedural: colour straight up,
   glm::vec3 horizon{0.7f, 0.8f, 0.92f};         ///< at the horizon,
   glm::vec3 ground{0.25f, 0.23f, 0.2f};         ///< and straight down
