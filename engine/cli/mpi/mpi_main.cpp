@@ -2,6 +2,7 @@
 // ranks (docs/cluster.md). Every rank loads the scene and builds its own kd-tree; a rank that
 // cannot (bad input) makes every rank exit 2 after one collective check, so no rank waits forever.
 #include <mpi.h>
+#include <sched.h>
 
 #include <cstdio>
 #include <exception>
@@ -64,7 +65,7 @@ bool load(const MpiRenderArgs& args, int rank, Loaded& loaded) {
 
 void printSummary(const Loaded& loaded, const cli::FarmResult& r, const RenderSettings& s,
                   int ranks, const std::string& output) {
-  const int threads = s.threads > 0 ? s.threads : int(std::thread::hardware_concurrency());
+  const int threads = s.threads;  // rank 0's, resolved by threadsForRank()
   std::fprintf(stderr,
                "scene:     %s\n"
                "triangles: %zu\n"
@@ -80,20 +81,37 @@ void printSummary(const Loaded& loaded, const cli::FarmResult& r, const RenderSe
   std::printf("wrote %s\n", output.c_str());
 }
 
+/// mpirun binds each rank to a core or socket by default: "all cores" must mean the cores this
+/// rank may run on, and more threads than those only share them.
+int threadsForRank(int requested, int rank) {
+  cpu_set_t set;
+  CPU_ZERO(&set);
+  const int usable = sched_getaffinity(0, sizeof set, &set) == 0 ? CPU_COUNT(&set) : 0;
+  if (requested == 0) return usable > 0 ? usable : int(std::thread::hardware_concurrency());
+  if (usable > 0 && requested > usable)
+    std::fprintf(stderr,
+                 "kdtrace-mpi: warning: rank %d runs %d threads on the %d core(s) it is bound to "
+                 "(mpirun --bind-to none, or --map-by ...:PE=%d)\n",
+                 rank, requested, usable, requested);
+  return requested;
+}
+
 /// Collective. Returns the process exit code.
 int runRender(const MpiRenderArgs& args) {
   int rank = 0, ranks = 1;
   MPI_Comm_rank(MPI_COMM_WORLD, &rank);
   MPI_Comm_size(MPI_COMM_WORLD, &ranks);
+  MpiRenderArgs rankArgs = args;
+  rankArgs.settings.threads = threadsForRank(args.settings.threads, rank);
   Loaded loaded;
-  int ok = load(args, rank, loaded) ? 1 : 0, allOk = 0;
+  int ok = load(rankArgs, rank, loaded) ? 1 : 0, allOk = 0;
   MPI_Allreduce(&ok, &allOk, 1, MPI_INT, MPI_MIN, MPI_COMM_WORLD);
   if (!allOk) {
     if (rank == 0)
       std::fprintf(stderr, "kdtrace-mpi: a rank could not load the scene (see above); stopping\n");
     return 2;
   }
-  RenderSettings settings = args.settings;
+  RenderSettings settings = rankArgs.settings;
   if (settings.width == 0) settings.width = loaded.scene.camera.width;
   if (settings.height == 0) settings.height = loaded.scene.camera.height;
   const cli::FarmResult result =

@@ -8,6 +8,8 @@
 #include <cstring>
 #include <exception>
 #include <mutex>
+#include <stdexcept>
+#include <string>
 #include <thread>
 #include <vector>
 
@@ -54,20 +56,23 @@ RenderResult renderBand(const Scene& scene, const SceneGeometry& geometry, Rende
   return render(scene, geometry, settings);
 }
 
-/// Copies the band's rows of `from` (a full-size image) into `to` (band-sized rows).
-std::vector<float> bandPixels(const Image& from, const TileRect& band) {
-  const auto first = from.rgb.begin() + std::ptrdiff_t(band.y0) * from.width;
-  const auto last = from.rgb.begin() + std::ptrdiff_t(band.y1) * from.width;
-  std::vector<float> out;
-  out.reserve(std::size_t(last - first) * 3);
-  for (auto it = first; it != last; ++it) out.insert(out.end(), {it->x, it->y, it->z});
-  return out;
+// Pixels travel as raw bytes of packed float RGB, the layout of Image::rgb.
+static_assert(sizeof(glm::vec3) == 3 * sizeof(float));
+
+std::size_t bandBytes(const Image& image, const TileRect& band) {
+  return std::size_t(band.y1 - band.y0) * image.width * sizeof(glm::vec3);
 }
 
-void pasteBand(Image& image, const TileRect& band, const float* rgb) {
-  glm::vec3* dst = image.rgb.data() + std::size_t(band.y0) * image.width;
-  for (std::size_t i = 0, n = std::size_t(band.y1 - band.y0) * image.width; i < n; ++i)
-    dst[i] = {rgb[3 * i], rgb[3 * i + 1], rgb[3 * i + 2]};
+/// The band's rows of a full-size image, appended to `out`.
+void appendBand(const Image& from, const TileRect& band, std::vector<std::uint8_t>& out) {
+  const std::size_t at = out.size();
+  out.resize(at + bandBytes(from, band));
+  std::memcpy(out.data() + at, from.rgb.data() + std::size_t(band.y0) * from.width,
+              bandBytes(from, band));
+}
+
+void pasteBand(Image& image, const TileRect& band, const void* rgb) {
+  std::memcpy(image.rgb.data() + std::size_t(band.y0) * image.width, rgb, bandBytes(image, band));
 }
 
 /// Ranks other than 0: ask, render, send back, until told there is no band left.
@@ -86,9 +91,8 @@ RayCounts workerLoop(const Scene& scene, const SceneGeometry& geometry,
     const RenderResult r = renderBand(scene, geometry, settings, band);
     total += r.rays;
     header = {unit, r.rays.primary, r.rays.shadow, r.rays.reflection, r.rays.refraction};
-    const std::vector<float> rgb = bandPixels(r.image, band);
-    message.resize(sizeof header + rgb.size() * sizeof(float));
-    std::memcpy(message.data() + sizeof header, rgb.data(), rgb.size() * sizeof(float));
+    message.resize(sizeof header);
+    appendBand(r.image, band, message);
   }
 }
 
@@ -109,7 +113,7 @@ void localLoop(const Scene& scene, const SceneGeometry& geometry, const RenderSe
       const TileRect band = bands.rect(unit);
       const RenderResult r = renderBand(scene, geometry, settings, band);
       // Bands are disjoint and the buffer is never resized: no lock is needed for the pixels.
-      pasteBand(a.image, band, bandPixels(r.image, band).data());
+      pasteBand(a.image, band, r.image.rgb.data() + std::size_t(band.y0) * r.image.width);
       const std::lock_guard lock(a.raysMutex);
       a.rays += r.rays;
     }
@@ -139,10 +143,15 @@ void serve(const Bands& bands, int ranks, Assembly& a, MPI_Comm comm) {
     MPI_Recv(message.data(), bytes, MPI_BYTE, status.MPI_SOURCE, kTagResult, comm,
              MPI_STATUS_IGNORE);
     ResultHeader h;
+    if (message.size() < sizeof h) throw std::runtime_error("a result message without header");
     std::memcpy(&h, message.data(), sizeof h);
+    if (h.unit >= bands.count) throw std::runtime_error("a result for an unknown band");
     if (h.unit >= 0) {
-      pasteBand(a.image, bands.rect(int(h.unit)),
-                reinterpret_cast<const float*>(message.data() + sizeof h));
+      const TileRect band = bands.rect(int(h.unit));
+      if (message.size() != sizeof h + bandBytes(a.image, band))
+        throw std::runtime_error("rank " + std::to_string(status.MPI_SOURCE) +
+                                 " sent a band of the wrong size");
+      pasteBand(a.image, band, message.data() + sizeof h);
       const std::lock_guard lock(a.raysMutex);
       a.rays += RayCounts{h.primary, h.shadow, h.reflection, h.refraction};
     }
