@@ -94,6 +94,54 @@ INSTANTIATE_TEST_SUITE_P(EachFace, CubeSky, ::testing::Range(0, 6), [](const aut
   return std::string(kFaces[std::size_t(info.param)]);
 });
 
+/// Writes the six face images; returns the JSON "faces" members naming them.
+std::string writeFaces(const ScratchDir& dir) {
+  std::string faces;
+  for (int f = 0; f < 6; ++f) {
+    writeImage(dir.path() / (std::string(kFaces[std::size_t(f)]) + ".png"), faceImage(f));
+    faces += std::string(f ? ", " : "") + "\"" + kFaces[std::size_t(f)] + "\": \"" +
+             kFaces[std::size_t(f)] + ".png\"";
+  }
+  return faces;
+}
+
+std::filesystem::path cubeSkyFile(const ScratchDir& dir, const std::string& extra) {
+  return dir.write("sky.json", R"({"sky": {"type": "cube", )" + extra + R"(, "faces": {)" +
+                                   writeFaces(dir) + R"(}}, "objects": [{"shape": "sphere"}]})");
+}
+
+Scene cubeSkySceneWith(const ScratchDir& dir, const std::string& extra) {
+  return loadScene(cubeSkyFile(dir, extra));
+}
+
+TEST(Sky, LeftHandedFacesPutPlusZAhead) {
+  ScratchDir dir;
+  const Scene s = cubeSkySceneWith(dir, R"("left_handed": true)");
+  ASSERT_TRUE(s.sky.leftHanded);
+  // Looking down -Z, the lookup reads face +Z; its top-left texel is up and to the left (-X).
+  const glm::vec3 d = glm::normalize(glm::vec3(-0.5f, 0.5f, -1.0f));
+  const glm::vec3 c = skyRadiance(s.sky, glm::vec3(0), d);
+  const glm::vec3 want = s.sky.images[4].texels[0];
+  for (int k = 0; k < 3; ++k) EXPECT_NEAR(c[k], want[k], 1e-5f) << k;
+}
+
+TEST(Sky, RotatedFaceIsTurnedClockwise) {
+  ScratchDir plainDir, turnedDir;
+  const Scene plain = cubeSkySceneWith(plainDir, R"("left_handed": false)");
+  const Scene turned = cubeSkySceneWith(turnedDir, R"("rotate": {"py": 90})");
+  const auto& a = plain.sky.images[2].texels;
+  const auto& b = turned.sky.images[2].texels;
+  // 2x2 texels [0 1; 2 3] turned clockwise are [2 0; 3 1].
+  EXPECT_EQ(b[0], a[2]);
+  EXPECT_EQ(b[1], a[0]);
+  EXPECT_EQ(b[2], a[3]);
+  EXPECT_EQ(b[3], a[1]);
+  EXPECT_EQ(turned.sky.images[0].texels, plain.sky.images[0].texels) << "other faces unchanged";
+  ScratchDir badDir;
+  testing::expectInputError(cubeSkyFile(badDir, R"("rotate": {"py": 45})"),
+                            {"sky.rotate.py", "90"});
+}
+
 TEST(Sky, CubeFaceSelectsTheMajorAxis) {
   glm::vec2 st;
   EXPECT_EQ(cubeFace({0.9f, 0.5f, -0.5f}, st), 0);
