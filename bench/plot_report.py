@@ -164,14 +164,19 @@ def load_convergence():
     return rows
 
 
-def convergence_section(default_threshold):
-    rows = load_convergence()
+def convergence_curves(rows, default_threshold):
+    """Per pattern, its rows at the default threshold, by spp."""
     curves = {}
     for r in rows:
         if r["pattern"] != "adaptive" or abs(r["threshold"] - default_threshold) < 1e-6:
             curves.setdefault(r["pattern"], []).append(r)
     for c in curves.values():
         c.sort(key=lambda r: r["spp"])
+    return curves
+
+
+def plot_convergence(rows, curves, default_threshold):
+    """The two log-log plots; returns the image path and the fitted slopes per pattern."""
     fig, (ax1, ax2) = plt.subplots(1, 2, figsize=(11, 4.5))
     slopes = {}
     for p in PATTERNS:
@@ -199,82 +204,98 @@ def convergence_section(default_threshold):
     ax1.set_title("Error against samples, scenes/edges.json 128x96")
     ax2.set_title("Error against time")
     stamp(fig, " (aa_study convergence scenes/edges.json)")
-    img = save(fig, "perf-aa-convergence.png")
+    return save(fig, "perf-aa-convergence.png"), slopes
 
+
+def samples_to_reach(curve, rmse):
+    return interpolate_loglog([r["spp"] for r in curve], [r["rmse"] for r in curve], rmse)
+
+
+def equal_tables(curves):
+    """Equal-error and equal-time tables against 16-spp jittered; returns (lines, adaptive ratio)."""
     jitter16 = next(r for r in curves["jitter"] if r["spp"] == 16)
-    target_rmse, budget = jitter16["rmse"], jitter16["seconds"]
-    eq_error, eq_time = [], []
+    target, budget = jitter16["rmse"], jitter16["seconds"]
+    out = [f"**Equal error**: time to reach 16-spp jittered RMSE ({target:.5f}, "
+           f"{budget * 1e3:.1f} ms), by interpolation along each curve:\n",
+           "| pattern | time [ms] | vs jitter 16 | samples/pixel | vs 16 |", "|---|---|---|---|---|"]
+    adaptive_ratio = None
     for p in PATTERNS:
         c = curves[p]
-        t = interpolate_loglog([r["seconds"] for r in c], [r["rmse"] for r in c], target_rmse)
-        n = interpolate_loglog([r["spp_used"] for r in c], [r["rmse"] for r in c], target_rmse)
-        eq_error.append((p, t, n))
-        by_time = sorted(c, key=lambda r: r["seconds"])
-        eq_time.append((p, value_at_loglog([r["seconds"] for r in by_time], [r["rmse"] for r in by_time],
-                                           budget)))
-    # Samples needed to reach random sampling's RMSE at 16, 64 and 256 spp.
-    sample_rows = []
-    for n in (16, 64, 256):
-        rr = next((r for r in curves["random"] if r["spp"] == n), None)
-        if not rr:
-            continue
-        cells = []
-        for p in ("grid", "jitter", "sobol"):
-            c = curves[p]
-            need = interpolate_loglog([r["spp"] for r in c], [r["rmse"] for r in c], rr["rmse"])
-            cells.append(f"{need:.1f} ({n / need:.1f}x fewer)" if need else "not reached")
-        sample_rows.append(f"| {n} | {rr['rmse']:.5f} | " + " | ".join(cells) + " |")
+        t = interpolate_loglog([r["seconds"] for r in c], [r["rmse"] for r in c], target)
+        n = interpolate_loglog([r["spp_used"] for r in c], [r["rmse"] for r in c], target)
+        out.append(f"| {p} | {t * 1e3:.1f} | {t / budget:.2f}x | {n:.1f} | {n / 16:.2f}x |"
+                   if t and n else f"| {p} | not reached in the measured range | | | |")
+        if p == "adaptive" and t:
+            adaptive_ratio = t / budget
+    out += ["", f"**Equal time**: RMSE within 16-spp jittered's time ({budget * 1e3:.1f} ms):\n",
+            "| pattern | RMSE | vs jitter 16 |", "|---|---|---|"]
+    for p in PATTERNS:
+        by_time = sorted(curves[p], key=lambda r: r["seconds"])
+        e = value_at_loglog([r["seconds"] for r in by_time], [r["rmse"] for r in by_time], budget)
+        out.append(f"| {p} | {e:.5f} | {e / target:.2f}x |" if e else
+                   f"| {p} | outside the measured range | |")
+    return out, adaptive_ratio
 
-    adaptive_time = next(t for p, t, _ in eq_error if p == "adaptive")
-    target1 = adaptive_time is not None and adaptive_time <= 0.5 * budget
+
+def sample_ratio_table(curves):
+    """Samples grid, jitter and sobol need for random's RMSE; returns (lines, best ratio per level)."""
+    out = ["**Samples to reach random sampling's RMSE** (log-log interpolation):\n",
+           "| random spp | random RMSE | grid | jitter | sobol |", "|---|---|---|---|---|"]
     ratios = []
     for n in (16, 64, 256):
         rr = next((r for r in curves["random"] if r["spp"] == n), None)
         if not rr:
             continue
-        needs = [interpolate_loglog([r["spp"] for r in curves[p]], [r["rmse"] for r in curves[p]],
-                                    rr["rmse"]) for p in ("jitter", "sobol")]
-        ratios.append(max((n / need for need in needs if need), default=0.0))
-    target2 = all(r >= 2.0 for r in ratios)
+        needs = {p: samples_to_reach(curves[p], rr["rmse"]) for p in ("grid", "jitter", "sobol")}
+        out.append(f"| {n} | {rr['rmse']:.5f} | " + " | ".join(
+            f"{v:.1f} ({n / v:.1f}x fewer)" if v else "not reached" for v in needs.values()) + " |")
+        ratios.append(max((n / needs[p] for p in ("jitter", "sobol") if needs[p]), default=0.0))
+    return out, ratios
 
+
+def adaptive_plateau(curves):
+    a = curves["adaptive"][-1]
+    s = next((r for r in curves["sobol"] if r["spp"] == a["spp"]), None)
+    if not s:
+        return []
+    return ["", f"Adaptive sampling wins at low budgets and flattens at high ones: at {a['spp']} spp "
+            f"it spends {a['spp_used']:.1f} samples a pixel for RMSE {a['rmse']:.5f}, where "
+            f"sobol's {s['spp']} reach {s['rmse']:.5f}. The residual is pixels whose first "
+            "samples and neighbours all agreed (features thinner than the first pass can see) and "
+            "probed pixels that stopped at 8 samples; adaptive is for a budget, not for a "
+            "converged reference."]
+
+
+def convergence_section(default_threshold):
+    rows = load_convergence()
+    curves = convergence_curves(rows, default_threshold)
+    img, slopes = plot_convergence(rows, curves, default_threshold)
+    equal, adaptive_ratio = equal_tables(curves)
+    samples, ratios = sample_ratio_table(curves)
+    repeats, ref_spp = os.environ.get("REPEATS", "3"), os.environ.get("REF_SPP", "1024")
     out = ["### Render time against error, per anti-aliasing pattern\n",
            "Scene `scenes/edges.json` (a checkerboard at grazing angles behind a fan of thin boxes, "
-           "hard shadows), 128x96, reference 1024-spp jittered with its own seed. RMSE over pixels "
-           "and channels, root of the mean squared error over 3 seeds; time the fastest of the 3 "
-           f"renders, in CPU seconds of the process (all render threads together; on this shared machine they are steadier than wall-clock seconds, which aa_study also records in convergence.csv). Adaptive uses threshold {default_threshold:g} (the default) unless labelled.\n",
+           f"hard shadows), 128x96, reference {ref_spp}-spp jittered with its own seed. RMSE over "
+           f"pixels and channels, root of the mean squared error over {repeats} seed(s); time the "
+           f"fastest of the {repeats} render(s), in CPU seconds of the process (all render threads "
+           "together; on this shared machine they are steadier than wall-clock seconds, which "
+           "aa_study also records in convergence.csv). Adaptive uses threshold "
+           f"{default_threshold:g} (the default) unless labelled.\n",
            "![reference](images/perf-edges-reference.png)\n",
            f"![convergence]({img})\n", f"*{STAMP}; `aa_study convergence scenes/edges.json`.*\n",
            "Fitted log-log slopes (points with spp >= 4):\n",
            "| pattern | RMSE vs samples | RMSE vs time |", "|---|---|---|"]
     out += [f"| {p} | {slopes[p][0]:.2f} | {slopes[p][1]:.2f} |" for p in PATTERNS]
-    out += ["", f"**Equal error**: time to reach 16-spp jittered RMSE ({target_rmse:.5f}, "
-            f"{budget * 1e3:.1f} ms), by interpolation along each curve:\n",
-            "| pattern | time [ms] | vs jitter 16 | samples/pixel | vs 16 |", "|---|---|---|---|---|"]
-    for p, t, n in eq_error:
-        out.append(f"| {p} | {t * 1e3:.1f} | {t / budget:.2f}x | {n:.1f} | {n / 16:.2f}x |"
-                   if t and n else f"| {p} | not reached in the measured range | | | |")
-    out += ["", f"**Equal time**: RMSE within 16-spp jittered's time ({budget * 1e3:.1f} ms):\n",
-            "| pattern | RMSE | vs jitter 16 |", "|---|---|---|"]
-    for p, e in eq_time:
-        out.append(f"| {p} | {e:.5f} | {e / target_rmse:.2f}x |" if e else f"| {p} | outside the measured range | |")
-    out += ["", "**Samples to reach random sampling's RMSE** (log-log interpolation):\n",
-            "| random spp | random RMSE | grid | jitter | sobol |", "|---|---|---|---|---|"] + sample_rows
-    a256 = next((r for r in curves["adaptive"] if r["spp"] == max(x["spp"] for x in curves["adaptive"])), None)
-    s256 = next((r for r in curves["sobol"] if a256 and r["spp"] == a256["spp"]), None)
-    if a256 and s256:
-        out += ["", f"Adaptive sampling wins at low budgets and flattens at high ones: at {a256['spp']} spp "
-                f"it spends {a256['spp_used']:.1f} samples a pixel for RMSE {a256['rmse']:.5f}, where "
-                f"sobol's {s256['spp']} reach {s256['rmse']:.5f}. The residual is pixels whose first "
-                "samples and neighbours all agreed (features thinner than the first pass can see) and "
-                "probed pixels that stopped at 8 samples; adaptive is for a budget, not for a "
-                "converged reference."]
+    out += [""] + equal + [""] + samples + adaptive_plateau(curves)
+    met1 = adaptive_ratio is not None and adaptive_ratio <= 0.5
+    met2 = bool(ratios) and all(r >= 2.0 for r in ratios)
     out += ["", "**Targets**:\n",
-            f"- Adaptive reaches 16-spp jittered RMSE in <= 0.5x its time: "
-            f"{'met' if target1 else 'NOT met'} ("
-            + (f"{adaptive_time / budget:.2f}x" if adaptive_time else "not reached") + ").",
-            f"- Stratified or low-discrepancy sampling reaches random's RMSE with >= 2x fewer samples "
-            f"(at 16, 64 and 256 random spp, the better of jitter and sobol): "
-            f"{'met' if target2 else 'NOT met'} (" + ", ".join(f"{r:.1f}x" for r in ratios) + ").\n"]
+            "- Adaptive reaches 16-spp jittered RMSE in <= 0.5x its time: "
+            f"{'met' if met1 else 'NOT met'} ("
+            + (f"{adaptive_ratio:.2f}x" if adaptive_ratio else "not reached") + ").",
+            "- Stratified or low-discrepancy sampling reaches random's RMSE with >= 2x fewer samples "
+            "(at 16, 64 and 256 random spp, the better of jitter and sobol): "
+            f"{'met' if met2 else 'NOT met'} (" + ", ".join(f"{r:.1f}x" for r in ratios) + ").\n"]
     return "\n".join(out)
 
 

@@ -49,6 +49,6 @@ done
 MACHINE="$(lscpu | grep 'Model name' | head -1 | sed 's/Model name: *//'), $(nproc) cores" \
 DATE="$(date -u '+%Y-%m-%d %H:%M UTC')" \
 COMMAND="bench/report.sh${QUICK:+ (QUICK=1)}" \
-RUNTIME="$(( $(date +%s) - start ))" \
+RUNTIME="$(( $(date +%s) - start ))" REPEATS="$repeats" REF_SPP="$ref_spp" \
   "$python" "$root/bench/plot_report.py" "$data" "$root/docs"
 echo "report: wrote docs/performance.md and docs/images/perf-*.png in $(( $(date +%s) - start )) s" >&2
