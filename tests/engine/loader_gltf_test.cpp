@@ -31,11 +31,10 @@ std::string base64(const std::vector<unsigned char>& in) {
 
 template <typename T>
 void append(std::vector<unsigned char>& out, std::initializer_list<T> values) {
-  for (T v : values) {
-    unsigned char b[sizeof(T)];
-    std::memcpy(b, &v, sizeof(T));
-    out.insert(out.end(), b, b + sizeof(T));
-  }
+  // resize + memcpy rather than insert: GCC 12 reports a false stringop-overflow on the latter.
+  const std::size_t at = out.size();
+  out.resize(at + values.size() * sizeof(T));
+  std::memcpy(out.data() + at, values.begin(), values.size() * sizeof(T));
 }
 
 /// One triangle (0,0,0) (1,0,0) (0,1,0) with uint16 indices, as 44 bytes: 36 of positions, 6 of
