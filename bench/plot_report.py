@@ -325,19 +325,29 @@ def threads_section():
 
 
 def exactness_section():
+    """docs/exactness.md's speed-against-error section (or its first table with Mrays/s)."""
     path = os.path.join(DOCS, "exactness.md")
     if not os.path.exists(path):
         return "### Intersection variants\n\nNot yet measured (docs/exactness.md does not exist).\n"
     lines = open(path).read().splitlines()
-    start = next((i for i, l in enumerate(lines) if l.startswith("|")), None)
-    if start is None:
-        return "### Intersection variants\n\nNot yet measured (docs/exactness.md has no table).\n"
-    end = start
-    while end < len(lines) and lines[end].startswith("|"):
-        end += 1
+    head = next((i for i, l in enumerate(lines)
+                 if l.startswith("## ") and "speed against error" in l.lower()), None)
+    if head is not None:
+        end = next((i for i in range(head + 1, len(lines)) if lines[i].startswith("## ")), len(lines))
+        body = lines[head + 1:end]
+    else:
+        start = next((i for i, l in enumerate(lines) if l.startswith("|") and "Mrays" in l),
+                     next((i for i, l in enumerate(lines) if l.startswith("|")), None))
+        if start is None:
+            return "### Intersection variants\n\nNot yet measured (docs/exactness.md has no table).\n"
+        end = start
+        while end < len(lines) and lines[end].startswith("|"):
+            end += 1
+        body = lines[start:end]
     return ("### Intersection variants: speed and error\n\n"
-            "The first table of [exactness.md](exactness.md), copied when this report ran:\n\n" +
-            "\n".join(lines[start:end]) + "\n")
+            "Copied from [exactness.md](exactness.md) (measured by its author with "
+            "`bench/intersect_variants_bench.cpp`) when this report was generated:\n\n" +
+            "\n".join(body).strip() + "\n")
 
 
 def main():
