@@ -12,6 +12,8 @@ cd "$(dirname "$0")/.."
 jobs="${SANITIZER_JOBS:-$(nproc)}"
 runs="${SANITIZERS:-asan tsan}"
 tsan_filter="${TSAN_FILTER:-Render|Thread|TraceJob|Interrupt}"
+# The Xvfb viewer test drives llvmpipe, not our code, and takes minutes under ASan.
+asan_exclude="${ASAN_EXCLUDE:-viewer_e2e}"
 status=0
 
 # A sanitizer report fails the test that triggered it; leaks are reported at exit.
@@ -23,7 +25,7 @@ export TSAN_OPTIONS="${TSAN_OPTIONS:-halt_on_error=1:second_deadlock_stack=1}"
 run_asan() {
   cmake --preset asan -DKDTRACE_BUILD_BENCH=OFF >/dev/null &&
     cmake --build --preset asan -j "$jobs" &&
-    ctest --preset asan -j "$jobs"
+    ctest --preset asan -j "$jobs" -E "$asan_exclude"
 }
 
 run_tsan() {
