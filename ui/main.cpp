@@ -17,6 +17,7 @@
 #include "kdtrace/error.h"
 #include "kdtrace/scene_geometry.h"
 #include "kdtrace/scene_loader.h"
+#include "kdtrace/setting_names.h"
 
 namespace {
 
@@ -27,17 +28,14 @@ struct Args {
 };
 
 void addOptions(CLI::App& app, Args& a) {
-  const std::map<std::string, kdtrace::AaPattern> patterns{{"grid", kdtrace::AaPattern::Grid},
-                                                           {"jitter", kdtrace::AaPattern::Jitter},
-                                                           {"random", kdtrace::AaPattern::Random}};
   kdtrace::RenderSettings& s = a.viewer.settings;
   app.add_option("scene", a.scene,
                  "Scene file (.json, .gltf, .glb, .obj); default: scenes/default.json");
   app.add_option("--width", a.width, "Window width (default: the scene camera's)");
   app.add_option("--height", a.height, "Window height (default: the scene camera's)");
   app.add_option("--spp", s.spp, "Primary samples per pixel")->capture_default_str();
-  app.add_option("--aa", s.aa, "Anti-aliasing pattern: grid, jitter or random")
-      ->transform(CLI::CheckedTransformer(patterns, CLI::ignore_case))
+  app.add_option("--aa", s.aa, "Anti-aliasing pattern: grid, jitter, random, sobol or adaptive")
+      ->transform(CLI::CheckedTransformer(kdtrace::aaPatternNames(), CLI::ignore_case))
       ->default_str("jitter");
   app.add_option("--depth", s.maxDepth, "Maximum reflection/refraction depth")
       ->capture_default_str();

@@ -1,32 +1,27 @@
 #include "scene_options.h"
 
+#include "kdtrace/setting_names.h"
+
 #include <map>
 #include <string>
 
 namespace kdtrace::cli {
 
 void addRenderSettingsOptions(CLI::App& cmd, RenderSettings& s) {
-  const std::map<std::string, AaPattern> patterns{{"grid", AaPattern::Grid},
-                                                  {"jitter", AaPattern::Jitter},
-                                                  {"random", AaPattern::Random},
-                                                  {"sobol", AaPattern::LowDiscrepancy},
-                                                  {"adaptive", AaPattern::Adaptive}};
   cmd.add_option("--spp", s.spp, "Primary samples per pixel")->capture_default_str();
   cmd.add_option("--aa", s.aa,
                  "Anti-aliasing pattern: grid, jitter, random, sobol (Owen-scrambled Sobol) or "
                  "adaptive (4 Sobol samples, up to --spp where they disagree)")
-      ->transform(CLI::CheckedTransformer(patterns, CLI::ignore_case))
+      ->transform(CLI::CheckedTransformer(aaPatternNames(), CLI::ignore_case))
       ->default_str("jitter");
   cmd.add_option("--aa-threshold", s.aaThreshold,
                  "Adaptive: per-channel contrast (max-min)/(max+min) above which a pixel gets "
                  "the full --spp")
       ->check(CLI::Range(0.0f, 1.0f))
       ->capture_default_str();
-  const std::map<std::string, PixelFilter> filters{{"box", PixelFilter::Box},
-                                                   {"tent", PixelFilter::Tent}};
   cmd.add_option("--filter", s.filter,
                  "Pixel filter: box (the pixel) or tent (radius one pixel, by warping the samples)")
-      ->transform(CLI::CheckedTransformer(filters, CLI::ignore_case))
+      ->transform(CLI::CheckedTransformer(pixelFilterNames(), CLI::ignore_case))
       ->default_str("box");
   cmd.add_option("--depth", s.maxDepth, "Maximum reflection/refraction depth")
       ->capture_default_str();
