@@ -37,10 +37,10 @@ struct Config {
   /// exact sweep over every triangle's bounds, and need no sorted event lists. Binning only
   /// estimates the SAH, so it is kept to the large upper nodes, where the exact planes are dense
   /// anyway; the default was measured in docs/kdtree.md (build time against SAH cost).
-  std::size_t binnedAbove = 1024;
-  /// Bins per axis for binned nodes, clamped to 2..256. 32 as in Shevtsov et al.; the bins only
-  /// place the top of the tree, the exact sweep refines below binnedAbove.
-  int bins = 32;
+  std::size_t binnedAbove = 256;
+  /// Bins per axis for binned nodes, clamped to 2..256. Shevtsov et al. use 32; on 1M triangles
+  /// 64 gave a lower SAH cost in the same build time (docs/kdtree.md).
+  int bins = 64;
   /// Which ray/triangle test the queries use.
   TriangleTest triangleTest = TriangleTest::Watertight;
 };
