@@ -19,6 +19,7 @@
 
 #include "../tests/oracle/edge_rays.h"
 #include "kdtrace/accelerator.h"
+#include "kdtrace/scene_geometry.h"
 #include "kdtrace/scene_loader.h"
 #include "kdtree/kdtree.h"
 #ifdef KDTRACE_HAVE_EMBREE
@@ -34,14 +35,7 @@ const std::filesystem::path kBunnyPath =
     std::filesystem::path(KDTRACE_ASSETS_DIR) / "meshes" / "stanford-bunny.obj";
 
 std::vector<kdt::Triangle> bunnyTriangles() {
-  const Scene scene = loadScene(kBunnyPath, {.keepDegenerate = true});
-  std::vector<kdt::Triangle> tris;
-  for (const Mesh& m : scene.meshes)
-    for (const glm::uvec3& t : m.triangles) {
-      const glm::vec3 a = m.positions[t.x], b = m.positions[t.y], c = m.positions[t.z];
-      tris.push_back({{a.x, a.y, a.z}, {b.x, b.y, b.z}, {c.x, c.y, c.z}});
-    }
-  return tris;
+  return sceneTriangles(loadScene(kBunnyPath, {.keepDegenerate = true}));
 }
 
 /// The facing test in double with a margin: without CGAL only clearly facing origins are kept.

@@ -53,21 +53,25 @@ glm::vec3 unitOr(glm::vec3 v, glm::vec3 fallback) {
 
 }  // namespace
 
+std::vector<kdt::Triangle> sceneTriangles(const Scene& scene) {
+  std::vector<kdt::Triangle> triangles;
+  triangles.reserve(scene.triangleCount());
+  for (const Mesh& mesh : scene.meshes)
+    for (const glm::uvec3& t : mesh.triangles)
+      triangles.push_back(
+          {toKdt(mesh.positions[t.x]), toKdt(mesh.positions[t.y]), toKdt(mesh.positions[t.z])});
+  return triangles;
+}
+
 SceneGeometry::SceneGeometry(const Scene& scene, const AcceleratorOptions& options)
     : scene_(scene) {
   validate(scene);
-  std::vector<kdt::Triangle> triangles;
-  triangles.reserve(scene.triangleCount());
+  meshOfPrim_.reserve(scene.triangleCount());
   for (std::uint32_t m = 0; m < scene.meshes.size(); ++m) {
-    const Mesh& mesh = scene.meshes[m];
-    firstPrim_.push_back(std::uint32_t(triangles.size()));
-    for (const glm::uvec3& t : mesh.triangles) {
-      triangles.push_back(
-          {toKdt(mesh.positions[t.x]), toKdt(mesh.positions[t.y]), toKdt(mesh.positions[t.z])});
-      meshOfPrim_.push_back(m);
-    }
+    firstPrim_.push_back(std::uint32_t(meshOfPrim_.size()));
+    meshOfPrim_.insert(meshOfPrim_.end(), scene.meshes[m].triangles.size(), m);
   }
-  accelerator_ = makeAccelerator(std::move(triangles), options);
+  accelerator_ = makeAccelerator(sceneTriangles(scene), options);
 }
 
 SurfaceHit SceneGeometry::surface(const kdt::Hit& hit) const {

@@ -6,25 +6,16 @@
 #include <filesystem>
 
 #include "../kdtree/kdtree_test_support.h"
+#include "kdtrace/scene_geometry.h"
 #include "kdtrace/scene_loader.h"
 
 namespace kdtrace {
 namespace {
 
-std::vector<kdt::Triangle> flatten(const Scene& scene) {
-  std::vector<kdt::Triangle> tris;
-  for (const Mesh& m : scene.meshes)
-    for (const glm::uvec3& t : m.triangles) {
-      const glm::vec3 a = m.positions[t.x], b = m.positions[t.y], c = m.positions[t.z];
-      tris.push_back({{a.x, a.y, a.z}, {b.x, b.y, b.z}, {c.x, c.y, c.z}});
-    }
-  return tris;
-}
-
 void expectAgreementOnMesh(const char* relative, int rays, std::uint32_t seed) {
   const std::filesystem::path path = std::filesystem::path(KDTRACE_ASSETS_DIR) / relative;
   if (!std::filesystem::exists(path)) GTEST_SKIP() << "asset missing: " << path;
-  const std::vector<kdt::Triangle> tris = flatten(loadScene(path, {.keepDegenerate = true}));
+  const std::vector<kdt::Triangle> tris = sceneTriangles(loadScene(path, {.keepDegenerate = true}));
   ASSERT_FALSE(tris.empty()) << path;
   const kdt::KdTree tree(tris);
   const kdt::testing::Reference reference(tris);

@@ -10,6 +10,7 @@
 #include <random>
 
 #include "edge_rays.h"
+#include "kdtrace/scene_geometry.h"
 #include "kdtrace/scene_loader.h"
 #include "oracle_check.h"
 
@@ -20,14 +21,7 @@ constexpr float kInfinity = std::numeric_limits<float>::infinity();
 const std::filesystem::path kMeshes = std::filesystem::path(KDTRACE_ASSETS_DIR) / "meshes";
 
 std::vector<kdt::Triangle> loadTriangles(const std::filesystem::path& path) {
-  const Scene scene = loadScene(path, {.keepDegenerate = true});
-  std::vector<kdt::Triangle> tris;
-  for (const Mesh& m : scene.meshes)
-    for (const glm::uvec3& t : m.triangles) {
-      const glm::vec3 a = m.positions[t.x], b = m.positions[t.y], c = m.positions[t.z];
-      tris.push_back({{a.x, a.y, a.z}, {b.x, b.y, b.z}, {c.x, c.y, c.z}});
-    }
-  return tris;
+  return sceneTriangles(loadScene(path, {.keepDegenerate = true}));
 }
 
 /// Origins in the scene's box grown by half on each side; half the rays aimed at a random point

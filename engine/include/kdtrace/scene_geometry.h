@@ -27,6 +27,10 @@ struct SurfaceHit {
   std::uint32_t triangle = 0;  ///< index within the mesh
 };
 
+/// Every mesh's triangles in mesh order: the list (and so the triangle ids) SceneGeometry builds
+/// its accelerator on. With LoadOptions::keepDegenerate, a triangle-only OBJ's i-th face is id i.
+std::vector<kdt::Triangle> sceneTriangles(const Scene& scene);
+
 class SceneGeometry {
  public:
   /// Keeps a reference to `scene`, which must outlive this object and not change its meshes.
