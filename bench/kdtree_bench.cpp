@@ -14,6 +14,7 @@
 #include <thread>
 
 #include "bench_rays.h"
+#include "kdtrace/scene_geometry.h"
 #include "kdtrace/scene_loader.h"
 #include "kdtree/kdtree.h"
 #ifdef KDTRACE_HAVE_EMBREE
@@ -27,14 +28,7 @@ const std::filesystem::path kBunny =
     std::filesystem::path(KDTRACE_ASSETS_DIR) / "meshes" / "stanford-bunny.obj";
 
 std::vector<kdt::Triangle> loadTriangles(const std::filesystem::path& path) {
-  const Scene scene = loadScene(path, {.keepDegenerate = true});
-  std::vector<kdt::Triangle> tris;
-  for (const Mesh& m : scene.meshes)
-    for (const glm::uvec3& t : m.triangles) {
-      const glm::vec3 a = m.positions[t.x], b = m.positions[t.y], c = m.positions[t.z];
-      tris.push_back({{a.x, a.y, a.z}, {b.x, b.y, b.z}, {c.x, c.y, c.z}});
-    }
-  return tris;
+  return sceneTriangles(loadScene(path, {.keepDegenerate = true}));
 }
 
 /// 15 copies of the bunny on a 5 × 3 grid, 10% apart.
