@@ -3,6 +3,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "gl/srgb_shader.h"
+
 namespace kdtrace::ui {
 namespace {
 
@@ -26,12 +28,15 @@ GLuint compile(GLenum kind, const char* source) {
 GlProgram::GlProgram(const char* vertexSource, const char* fragmentSource) {
   const GLuint vs = compile(GL_VERTEX_SHADER, vertexSource);
   const GLuint fs = compile(GL_FRAGMENT_SHADER, fragmentSource);
+  const GLuint srgb = compile(GL_FRAGMENT_SHADER, kSrgbFragmentLibrary);
   id_ = glCreateProgram();
   glAttachShader(id_, vs);
   glAttachShader(id_, fs);
+  glAttachShader(id_, srgb);
   glLinkProgram(id_);
   glDeleteShader(vs);
   glDeleteShader(fs);
+  glDeleteShader(srgb);
   GLint ok = 0;
   glGetProgramiv(id_, GL_LINK_STATUS, &ok);
   if (!ok) {

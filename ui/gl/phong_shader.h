@@ -43,13 +43,7 @@ uniform float uShininess;
 uniform int uHasTexture;
 uniform sampler2D uTexture;
 
-// kdtrace::linearToSrgb8, then back to [0,1] so that the UNORM8 store keeps the same byte.
-float srgb8(float c) {
-  if (!(c > 0.0)) return 0.0;
-  if (c >= 1.0) return 1.0;
-  float s = c <= 0.0031308 ? 12.92 * c : 1.055 * pow(c, 1.0 / 2.4) - 0.055;
-  return floor(s * 255.0 + 0.5) / 255.0;
-}
+float srgb8(float c);  // gl/srgb_shader.h
 
 void main() {
   vec3 dir = normalize(vPosition - uEye);

@@ -27,12 +27,7 @@ uniform sampler2D uEquirect;
 uniform vec3 uZenith, uHorizon, uGround, uSunDirection, uSunColour;
 uniform float uCosSun;
 
-float srgb8(float c) {
-  if (!(c > 0.0)) return 0.0;
-  if (c >= 1.0) return 1.0;
-  float s = c <= 0.0031308 ? 12.92 * c : 1.055 * pow(c, 1.0 / 2.4) - 0.055;
-  return floor(s * 255.0 + 0.5) / 255.0;
-}
+float srgb8(float c);  // gl/srgb_shader.h
 
 void main() {
   // gl_FragCoord.y counts from the bottom; the tracer's py from the top: 1 - 2 py / H is this.
