@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "build.h"
+#include "leaf_order.h"
 #include "node.h"
 
 namespace kdt {
@@ -56,17 +57,18 @@ bool isDegenerate(const Triangle& t) {
   return nx == 0.0 && ny == 0.0 && nz == 0.0;
 }
 
-KdTree::KdTree(std::vector<Triangle> triangles, const Config& config)
-    : triangles_(std::move(triangles)), config_(config) {
+KdTree::KdTree(std::vector<Triangle> triangles, const Config& config) : config_(config) {
   const auto start = std::chrono::steady_clock::now();
-  std::vector<bool> usable(triangles_.size());
-  for (std::size_t i = 0; i < triangles_.size(); ++i) {
-    usable[i] = !isDegenerate(triangles_[i]);
-    if (usable[i]) bounds_.extend(triangles_[i].bounds());
+  std::vector<bool> usable(triangles.size());
+  for (std::size_t i = 0; i < triangles.size(); ++i) {
+    usable[i] = !isDegenerate(triangles[i]);
+    if (usable[i]) bounds_.extend(triangles[i].bounds());
   }
-  detail::BuildOutput built = detail::buildSah(triangles_, usable, bounds_, config_);
+  detail::BuildOutput built = detail::buildSah(triangles, usable, bounds_, config_);
   nodes_ = std::move(built.nodes);
   indices_ = std::move(built.indices);
+  triangles_ = detail::permuteToLeafOrder(nodes_, indices_, triangles);
+  triangles = {};
   stats_.buildSeconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
@@ -75,13 +77,25 @@ KdTree::KdTree(std::vector<Triangle> triangles, const Config& config)
   stats_.indices = indices_.size();
   stats_.peakBuildBytes = built.peakBytes;
   stats_.bytes = nodes_.size() * sizeof(std::uint64_t) + indices_.size() * sizeof(std::uint32_t) +
-                 triangles_.size() * sizeof(Triangle);
+                 triangles_.size() * sizeof(detail::LeafTriangle);
   if (nodes_.empty()) return;
   TreeWalk walk{nodes_, config_, bounds_.surfaceArea(), stats_};
   walk.visit(0, bounds_, 0);
   stats_.meanLeafDepth = walk.depthSum / double(stats_.leaves);
   const std::size_t filled = stats_.leaves - stats_.emptyLeaves;
   stats_.meanTrianglesPerLeaf = filled ? double(stats_.indices) / double(filled) : 0.0;
+}
+
+std::vector<Triangle> KdTree::triangles() const {
+  std::vector<Triangle> inInputOrder(triangles_.size());
+  for (const detail::LeafTriangle& t : triangles_) inInputOrder[t.id] = t.triangle;
+  return inInputOrder;
+}
+
+std::vector<std::uint32_t> KdTree::triangleIds() const {
+  std::vector<std::uint32_t> ids(triangles_.size());
+  for (std::size_t i = 0; i < triangles_.size(); ++i) ids[i] = triangles_[i].id;
+  return ids;
 }
 
 }  // namespace kdt

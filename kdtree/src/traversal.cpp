@@ -49,8 +49,8 @@ struct StackEntry {
 /// The closest hit (AnyHit false) or the first hit found (AnyHit true) among the leaves' triangles.
 template <bool AnyHit, TriangleTest Test>
 Hit traverse(const std::vector<std::uint64_t>& nodes, const std::vector<std::uint32_t>& indices,
-             const std::vector<Triangle>& tris, const Aabb& bounds, const Ray& ray, float tMin,
-             float tMax) {
+             const std::vector<detail::LeafTriangle>& tris, const Aabb& bounds, const Ray& ray,
+             float tMin, float tMax) {
   Hit hit;
   if (nodes.empty() || !finite(ray.org) || !finite(ray.dir) || !(tMin <= tMax)) return hit;
   if (ray.dir.x == 0.0f && ray.dir.y == 0.0f && ray.dir.z == 0.0f) return hit;
@@ -110,17 +110,19 @@ Hit traverse(const std::vector<std::uint64_t>& nodes, const std::vector<std::uin
       continue;
     }
 
-    const std::uint32_t* ids = indices.data() + node.indexOffset();
-    // The leaf's triangles lie scattered in input order: request them all before the first test.
+    const std::uint32_t* entries = indices.data() + node.indexOffset();
+    // The triangles are stored in leaf order, but a triangle in several leaves lies next to the
+    // first only, and a 40-byte triangle may straddle two lines: request them all before testing.
     for (std::uint32_t i = 0, n = node.triangleCount(); i < n; ++i)
-      __builtin_prefetch(&tris[ids[i]]);
+      __builtin_prefetch(&tris[entries[i]]);
     for (std::uint32_t i = 0, n = node.triangleCount(); i < n; ++i) {
       float t, u, v;
-      const bool found = Test == TriangleTest::Watertight
-                             ? intersectWatertight(wr, tris[ids[i]], tMin, best, t, u, v)
-                             : intersectMollerTrumbore(ray, tris[ids[i]], tMin, best, t, u, v);
+      const bool found =
+          Test == TriangleTest::Watertight
+              ? intersectWatertight(wr, tris[entries[i]].triangle, tMin, best, t, u, v)
+              : intersectMollerTrumbore(ray, tris[entries[i]].triangle, tMin, best, t, u, v);
       if (!found) continue;
-      hit = {t, u, v, ids[i]};
+      hit = {t, u, v, tris[entries[i]].id};
       if constexpr (AnyHit) return hit;
       best = t;
     }

@@ -98,6 +98,7 @@ TEST(KdTreeBinned, TreeIsIdenticalForAnyThreadCount) {
     const KdTree tree(tris, c);
     EXPECT_EQ(tree.nodeWords(), reference.nodeWords()) << threads << " threads";
     EXPECT_EQ(tree.leafIndices(), reference.leafIndices()) << threads << " threads";
+    EXPECT_EQ(tree.triangleIds(), reference.triangleIds()) << threads << " threads";
   }
 }
 

@@ -19,6 +19,7 @@ TEST(KdTree, TreeIsIdenticalForAnyThreadCount) {
     const KdTree tree(tris, c);
     EXPECT_EQ(tree.nodeWords(), reference.nodeWords()) << threads << " threads";
     EXPECT_EQ(tree.leafIndices(), reference.leafIndices()) << threads << " threads";
+    EXPECT_EQ(tree.triangleIds(), reference.triangleIds()) << threads << " threads";
     EXPECT_EQ(tree.stats().sahCost, reference.stats().sahCost) << threads << " threads";
   }
 }
@@ -32,7 +33,7 @@ TEST(KdTree, StatsDescribeTheNodeArray) {
   EXPECT_EQ(s.nodes, 2 * s.leaves - 1);  // a full binary tree
   EXPECT_EQ(s.indices, tree.leafIndices().size());
   EXPECT_GE(s.indices, tris.size());  // every triangle in at least one leaf
-  EXPECT_EQ(s.bytes, s.nodes * 8 + s.indices * 4 + tris.size() * sizeof(Triangle));
+  EXPECT_EQ(s.bytes, s.nodes * 8 + s.indices * 4 + tris.size() * 40);
   EXPECT_LE(s.maxDepth, int(8 + 1.3 * std::log2(5000.0)));
   EXPECT_GT(s.meanLeafDepth, 5.0);
   EXPECT_GT(s.emptyLeaves, 0u);

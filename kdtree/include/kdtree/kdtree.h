@@ -56,14 +56,23 @@ struct Stats {
   double meanLeafDepth = 0.0;
   double meanTrianglesPerLeaf = 0.0;  ///< over non-empty leaves
   double sahCost = 0.0;               ///< expected cost of a random ray, in the Config's units
-  std::size_t bytes = 0;              ///< nodes + indices + triangle data
+  std::size_t bytes = 0;  ///< nodes + indices + stored triangles (40 bytes each, with the id)
   std::size_t peakBuildBytes = 0;
   double buildSeconds = 0.0;
 };
 
+namespace detail {
+/// A triangle as the tree stores it, in leaf order, with its index in the caller's vector in the
+/// same 40 bytes, so that reporting a hit costs no load from a separate id array.
+struct LeafTriangle {
+  Triangle triangle;
+  std::uint32_t id;
+};
+}  // namespace detail
+
 /// Whether a triangle can never be hit: a non-finite coordinate or zero area (its edge vectors'
 /// cross product vanishes, evaluated in double so that thin slivers do not underflow). The tree
-/// keeps such triangles in triangles() but in no leaf.
+/// keeps such triangles (they keep their ids in triangles()) but in no leaf.
 bool isDegenerate(const Triangle& triangle);
 
 class KdTree {
@@ -80,17 +89,21 @@ class KdTree {
 
   const Stats& stats() const { return stats_; }
   const Aabb& bounds() const { return bounds_; }
-  const std::vector<Triangle>& triangles() const { return triangles_; }
-  /// The packed 8-byte nodes (layout in kdtree/src/node.h) and the leaves' triangle ids: for tests
-  /// that compare trees and for memory accounting.
+  /// The triangles in input order (a hit's prim indexes this), rebuilt from the stored ones, which
+  /// are kept in leaf order: O(N), for tests and tools, not for the hot path.
+  std::vector<Triangle> triangles() const;
+  /// The packed 8-byte nodes (layout in kdtree/src/node.h) and the leaves' entries, which index the
+  /// triangles in leaf order: for tests that compare trees and for memory accounting.
   const std::vector<std::uint64_t>& nodeWords() const { return nodes_; }
   const std::vector<std::uint32_t>& leafIndices() const { return indices_; }
+  /// For each triangle in leaf order (the order leafIndices() refers to), its input index.
+  std::vector<std::uint32_t> triangleIds() const;
 
  private:
   struct Node;  // 8 bytes, defined in the build
   std::vector<std::uint64_t> nodes_;
   std::vector<std::uint32_t> indices_;
-  std::vector<Triangle> triangles_;
+  std::vector<detail::LeafTriangle> triangles_;  // in leaf order (kdtree/src/leaf_order.h)
   Aabb bounds_;
   Config config_;
   Stats stats_;
