@@ -12,8 +12,10 @@ cd "$(dirname "$0")/.."
 jobs="${SANITIZER_JOBS:-$(nproc)}"
 runs="${SANITIZERS:-asan tsan}"
 tsan_filter="${TSAN_FILTER:-Render|Thread|TraceJob|Interrupt}"
-# The Xvfb viewer test drives llvmpipe, not our code, and takes minutes under ASan.
-asan_exclude="${ASAN_EXCLUDE:-viewer_e2e}"
+# The Xvfb viewer test drives llvmpipe, not our code, and takes minutes under ASan; Open MPI's own
+# libraries leak at exit (LeakSanitizer reports them in libopen-pal), so the MPI farm test runs in
+# the release suite only.
+asan_exclude="${ASAN_EXCLUDE:-viewer_e2e|mpi_tile_farm}"
 status=0
 
 # A sanitizer report fails the test that triggered it; leaks are reported at exit.

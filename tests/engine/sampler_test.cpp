@@ -98,13 +98,18 @@ TEST(Sampler, SobolPointsFillEveryElementaryIntervalOnce) {
         }
 }
 
+/// The n most significant bits of v (a shift by 32 would be undefined for n = 0).
+std::uint32_t topBits(std::uint32_t v, int n) {
+  return n == 0 ? 0u : v >> (32 - n);
+}
+
 TEST(Sampler, LaterSobolBlocksAreNetsToo) {
   // Points [256, 512) of the sequence: the refinement of an adaptive pixel stays well spread.
   for (int a = 0; a <= 8; ++a) {
     std::set<std::uint32_t> cells;
     for (std::uint32_t i = 256; i < 512; ++i) {
       const glm::uvec2 p = sobolOwen(i, 0xDEADBEEFu, 0x12345678u);
-      cells.insert(((p.y >> (32 - (8 - a))) << a) | (a == 0 ? 0u : p.x >> (32 - a)));
+      cells.insert((topBits(p.y, 8 - a) << a) | topBits(p.x, a));
     }
     EXPECT_EQ(cells.size(), 256u) << "grid " << (1 << a) << "x" << (1 << (8 - a));
   }
