@@ -21,6 +21,8 @@ status=0
 # A sanitizer report fails the test that triggered it; leaks are reported at exit.
 export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1:strict_string_checks=1}"
 export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}"
+# Tests with a wall-clock budget (Ctrl-C within a second) stretch it by this factor.
+export KDTRACE_TEST_TIME_SCALE="${KDTRACE_TEST_TIME_SCALE:-5}"
 export TSAN_OPTIONS="${TSAN_OPTIONS:-halt_on_error=1:second_deadlock_stack=1}"
 
 # Each step chained with &&: `set -e` does not apply inside a function called as an if condition.

@@ -10,6 +10,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -99,6 +100,19 @@ bool waitForRenderStart(const Child& child, std::chrono::seconds limit) {
   return false;
 }
 
+/// The budget is one second on a normal build. Sanitizers slow the process and
+/// ThreadSanitizer delays signal delivery to the next intercepted call, so scripts/sanitizers.sh
+/// stretches every limit here by KDTRACE_TEST_TIME_SCALE (default 1).
+double timeScale() {
+  const char* v = std::getenv("KDTRACE_TEST_TIME_SCALE");
+  const double scale = v ? std::atof(v) : 1.0;
+  return scale >= 1.0 ? scale : 1.0;
+}
+
+std::chrono::milliseconds scaled(int ms) {
+  return std::chrono::milliseconds(static_cast<long long>(ms * timeScale()));
+}
+
 /// What happens between the first SIGINT and the wait for the exit (e.g. a second SIGINT).
 using AfterFirstSignal = std::function<void(const Child&)>;
 
@@ -114,11 +128,12 @@ int interruptRender(const TempDir& dir, bool savePartial, const AfterFirstSignal
   const auto sent = Clock::now();
   kill(child.pid, SIGINT);
   if (after) after(child);
-  const int code = waitFor(child, std::chrono::milliseconds(3000));
+  const int code = waitFor(child, scaled(3000));
   const double seconds = std::chrono::duration<double>(Clock::now() - sent).count();
   log = readAll(child.log);
   std::filesystem::remove(child.log);
-  EXPECT_LT(seconds, 1.0) << "kdtrace took " << seconds << " s to stop after SIGINT\n" << log;
+  EXPECT_LT(seconds, 1.0 * timeScale()) << "kdtrace took " << seconds << " s to stop after SIGINT\n"
+                                        << log;
   return code;
 }
 
@@ -143,7 +158,7 @@ TEST(CliInterrupt, SigintWhileStartingWritesNothing) {
   ASSERT_GT(child.pid, 0);
   std::this_thread::sleep_for(std::chrono::milliseconds(100));
   kill(child.pid, SIGINT);
-  const int code = waitFor(child, std::chrono::milliseconds(1000));
+  const int code = waitFor(child, scaled(1000));
   const std::string log = readAll(child.log);
   std::filesystem::remove(child.log);
   EXPECT_EQ(code, 130) << "(-1: still running a second after SIGINT)\n" << log;
