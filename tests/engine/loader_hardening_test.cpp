@@ -20,22 +20,9 @@
 namespace kdtrace {
 namespace {
 
+using testing::base64;
 using testing::expectInputError;
 using testing::ScratchDir;
-
-std::string base64(const std::vector<unsigned char>& in) {
-  static const char* abc = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-  std::string out;
-  for (std::size_t i = 0; i < in.size(); i += 3) {
-    const unsigned v = unsigned(in[i]) << 16 | (i + 1 < in.size() ? unsigned(in[i + 1]) << 8 : 0) |
-                       (i + 2 < in.size() ? unsigned(in[i + 2]) : 0);
-    out += abc[(v >> 18) & 63];
-    out += abc[(v >> 12) & 63];
-    out += i + 1 < in.size() ? abc[(v >> 6) & 63] : '=';
-    out += i + 2 < in.size() ? abc[v & 63] : '=';
-  }
-  return out;
-}
 
 /// 36 bytes of float positions (the given three vertices), then uint16 indices 0 1 2 and padding.
 std::vector<unsigned char> triangleBytes(const float (&p)[9]) {

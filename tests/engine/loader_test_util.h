@@ -68,4 +68,19 @@ inline std::string expectInputError(const std::filesystem::path& file,
   return {};
 }
 
+/// Standard base64 (RFC 4648), for glTF data URIs built in a test.
+inline std::string base64(const std::vector<unsigned char>& in) {
+  static const char* abc = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::string out;
+  for (std::size_t i = 0; i < in.size(); i += 3) {
+    const unsigned v = unsigned(in[i]) << 16 | (i + 1 < in.size() ? unsigned(in[i + 1]) << 8 : 0) |
+                       (i + 2 < in.size() ? unsigned(in[i + 2]) : 0);
+    out += abc[(v >> 18) & 63];
+    out += abc[(v >> 12) & 63];
+    out += i + 1 < in.size() ? abc[(v >> 6) & 63] : '=';
+    out += i + 2 < in.size() ? abc[v & 63] : '=';
+  }
+  return out;
+}
+
 }  // namespace kdtrace::testing
