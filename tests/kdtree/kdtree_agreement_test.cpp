@@ -10,25 +10,11 @@ namespace {
 
 constexpr int kRays = 100000;
 
-/// Checks kRays rays; stops at the fifth failure so a broken tree does not flood the log.
 void expectAgreement(const std::vector<Triangle>& tris, std::uint32_t seed,
                      TriangleTest test = TriangleTest::Watertight) {
   Config config;
   config.triangleTest = test;
-  const KdTree tree(tris, config);
-  const Reference reference(tris);
-  RayGenerator rays(tris, tree.bounds(), seed);
-  int failures = 0;
-  for (int i = 0; i < kRays && failures < 5; ++i) {
-    Ray ray;
-    float tMin, tMax;
-    rays.next(ray, tMin, tMax);
-    const std::string problem = compare(tree, reference, ray, tMin, tMax, test);
-    if (!problem.empty()) {
-      ++failures;
-      ADD_FAILURE() << "ray " << i << " (seed " << seed << "): " << problem;
-    }
-  }
+  expectAgreementOnRandomRays(tris, config, seed, kRays, "");
 }
 
 const Aabb kUnit{{0, 0, 0}, {1, 1, 1}};

@@ -18,21 +18,9 @@ Config binnedDownTo(std::size_t n, int bins) {
 }
 
 void expectAgreement(const std::vector<Triangle>& tris, const Config& config, std::uint32_t seed) {
-  const KdTree tree(tris, config);
-  const Reference reference(tris);
-  RayGenerator rays(tris, tree.bounds(), seed);
-  int failures = 0;
-  for (int i = 0; i < kRays && failures < 5; ++i) {
-    Ray ray;
-    float tMin, tMax;
-    rays.next(ray, tMin, tMax);
-    const std::string problem = compare(tree, reference, ray, tMin, tMax);
-    if (!problem.empty()) {
-      ++failures;
-      ADD_FAILURE() << "ray " << i << " (seed " << seed << ", binnedAbove " << config.binnedAbove
-                    << ", bins " << config.bins << "): " << problem;
-    }
-  }
+  expectAgreementOnRandomRays(tris, config, seed, kRays,
+                              ", binnedAbove " + std::to_string(config.binnedAbove) + ", bins " +
+                                  std::to_string(config.bins));
 }
 
 const Aabb kUnit{{0, 0, 0}, {1, 1, 1}};

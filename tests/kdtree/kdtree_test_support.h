@@ -2,6 +2,8 @@
 // seed, so each failure can be reproduced from the message it prints.
 #pragma once
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <cstdint>
 #include <random>
@@ -181,6 +183,26 @@ inline std::vector<Triangle> latticeCubes(int n) {
           }
       }
   return tris;
+}
+
+/// Builds a tree with `config` and checks `rays` random rays against brute force; stops at the
+/// fifth failure so that a broken tree does not flood the log. `context` names the build.
+inline void expectAgreementOnRandomRays(const std::vector<Triangle>& tris, const Config& config,
+                                        std::uint32_t seed, int rays, const std::string& context) {
+  const KdTree tree(tris, config);
+  const Reference reference(tris);
+  RayGenerator generator(tris, tree.bounds(), seed);
+  int failures = 0;
+  for (int i = 0; i < rays && failures < 5; ++i) {
+    Ray ray;
+    float tMin, tMax;
+    generator.next(ray, tMin, tMax);
+    const std::string problem = compare(tree, reference, ray, tMin, tMax, config.triangleTest);
+    if (!problem.empty()) {
+      ++failures;
+      ADD_FAILURE() << "ray " << i << " (seed " << seed << context << "): " << problem;
+    }
+  }
 }
 
 }  // namespace kdt::testing
