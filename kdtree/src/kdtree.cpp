@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "build.h"
+#include "fold_empty_leaves.h"
 #include "leaf_order.h"
 #include "node.h"
 
@@ -40,6 +41,16 @@ struct TreeWalk {
     Aabb below = box, above = box;
     below.hi[node.axis()] = node.split();
     above.lo[node.axis()] = node.split();
+    if (node.oneSided()) {
+      // The folded empty leaf: a cell of the tree, with no cost of its own.
+      ++stats.leaves;
+      ++stats.emptyLeaves;
+      ++stats.foldedEmptyLeaves;
+      stats.maxDepth = std::max(stats.maxDepth, depth + 1);
+      depthSum += depth + 1;
+      visit(index + 1, node.hasBelow() ? below : above, depth + 1);
+      return;
+    }
     visit(index + 1, below, depth + 1);
     visit(node.aboveChild(), above, depth + 1);
   }
@@ -65,7 +76,8 @@ KdTree::KdTree(std::vector<Triangle> triangles, const Config& config) : config_(
     if (usable[i]) bounds_.extend(triangles[i].bounds());
   }
   detail::BuildOutput built = detail::buildSah(triangles, usable, bounds_, config_);
-  nodes_ = std::move(built.nodes);
+  nodes_ = detail::foldEmptyLeaves(built.nodes);
+  built.nodes = {};
   indices_ = std::move(built.indices);
   triangles_ = detail::permuteToLeafOrder(nodes_, indices_, triangles);
   triangles = {};

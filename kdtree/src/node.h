@@ -4,6 +4,11 @@
 // the child above the split for interior nodes, the triangle count for leaves). High 32 bits: the
 // split position (interior) or the offset of the leaf's first entry in the index array (leaf). The
 // child below the split is always the next node, so it needs no index.
+//
+// An interior node one of whose children is an empty leaf stores that leaf as a flag instead of a
+// node (kdtree/src/fold_empty_leaves.h): its only child is then the next node, whichever side it
+// is on, and the payload says which side is empty. Payloads 0 and 1 are free for this because a
+// real child above is never node 0 or 1 (it follows the root and the child below).
 #pragma once
 
 #include <bit>
@@ -13,6 +18,8 @@ namespace kdt::detail {
 
 inline constexpr std::uint32_t kLeafFlag = 3;
 inline constexpr std::uint32_t kMaxPayload = (1u << 30) - 1;
+inline constexpr std::uint32_t kAboveIsEmpty = 0;  ///< payload of a node whose child above is empty
+inline constexpr std::uint32_t kBelowIsEmpty = 1;  ///< payload of a node whose child below is empty
 
 struct NodeView {
   std::uint64_t word;
@@ -21,6 +28,10 @@ struct NodeView {
   int axis() const { return static_cast<int>(word & 3u); }
   std::uint32_t payload() const { return static_cast<std::uint32_t>(word) >> 2; }
   std::uint32_t aboveChild() const { return payload(); }
+  /// Interior nodes: whether one child is a folded empty leaf, and which.
+  bool oneSided() const { return payload() <= kBelowIsEmpty; }
+  bool hasBelow() const { return payload() != kBelowIsEmpty; }
+  bool hasAbove() const { return payload() != kAboveIsEmpty; }
   std::uint32_t triangleCount() const { return payload(); }
   std::uint32_t indexOffset() const { return static_cast<std::uint32_t>(word >> 32); }
   float split() const { return std::bit_cast<float>(static_cast<std::uint32_t>(word >> 32)); }
@@ -35,8 +46,14 @@ inline std::uint64_t makeInterior(int axis, float split, std::uint32_t aboveChil
          (std::uint64_t{aboveChild} << 2) | static_cast<std::uint32_t>(axis);
 }
 
+/// An interior node whose only child, the next node, lies on the side that `emptySide` does not
+/// name (kAboveIsEmpty or kBelowIsEmpty).
+inline std::uint64_t makeOneSided(int axis, float split, std::uint32_t emptySide) {
+  return makeInterior(axis, split, emptySide);
+}
+
 /// Moves an interior node's child link or a leaf's index offset when a subtree built on its own is
-/// appended behind `nodeBase` nodes and `indexBase` indices.
+/// appended behind `nodeBase` nodes and `indexBase` indices. For trees before folding only.
 inline std::uint64_t relocate(std::uint64_t word, std::uint32_t nodeBase, std::uint32_t indexBase) {
   const NodeView n{word};
   if (n.isLeaf()) return makeLeaf(n.triangleCount(), n.indexOffset() + indexBase);

@@ -72,59 +72,74 @@ Hit traverse(const std::vector<std::uint64_t>& nodes, const std::vector<std::uin
     if (!node.isLeaf()) {
       const int axis = node.axis();
       const float split = node.split(), o = org[axis], d = dir[axis];
-      const std::uint32_t below = index + 1, above = node.aboveChild();
-      // The child below is the next node, usually in the same cache line; the one above is far
-      // away. Fetching it early measured ~10% faster on random rays (docs/kdtree.md).
+      // The child below is the next node, and so is the only child of a one-sided node (an
+      // empty leaf folded into it, see node.h), whichever side that child is on.
+      const bool hasBelow = node.hasBelow(), hasAbove = node.hasAbove();
+      const std::uint32_t below = index + 1, above = node.oneSided() ? below : node.aboveChild();
+      // The child above is usually far away: fetching it early measured ~10% faster on random
+      // rays (docs/kdtree.md).
       __builtin_prefetch(&nodes[above]);
       if (d == 0.0f) {
         // Parallel to the plane: the ray stays on its side, or in the plane, where both sides
         // (and the planar triangles put on either) must be seen.
-        if (o < split) {
-          index = below;
-        } else if (o > split) {
-          index = above;
-        } else {
-          stack[top++] = {above, t0, t1};
-          index = below;
+        const bool inBelow = o <= split && hasBelow, inAbove = o >= split && hasAbove;
+        if (inBelow && inAbove) stack[top++] = {above, t0, t1};
+        if (inBelow || inAbove) {
+          index = inBelow ? below : above;
+          continue;
         }
-        continue;
+      } else {
+        const float tp = (split - o) * rcp[axis];
+        const float err = std::fabs(tp) * kWiden;
+        const float tpLo = tp - err, tpHi = tp + err;
+        // The ray is below the plane for t < tp when it moves up, above it when it moves down,
+        // so the sign of d alone orders the children: this also holds for a ray starting on the
+        // plane, whose first child is then seen on [t0, 0], where a planar triangle at t = 0
+        // may lie.
+        const bool belowFirst = d > 0.0f;
+        if (node.oneSided()) {
+          // The only child is the next node; the ray sees it on the part of its interval on
+          // that child's side, if any.
+          if (belowFirst == hasBelow) {
+            if (tpHi >= t0) {
+              t1 = std::min(t1, tpHi);
+              index = below;
+              continue;
+            }
+          } else if (tpLo <= t1) {
+            t0 = std::max(t0, tpLo);
+            index = below;
+            continue;
+          }
+        } else {
+          const std::uint32_t first = belowFirst ? below : above;
+          const std::uint32_t second = belowFirst ? above : below;
+          const bool visitFirst = tpHi >= t0, visitSecond = tpLo <= t1;
+          stack[top] = {second, std::max(t0, tpLo), t1};
+          top += visitFirst & visitSecond;
+          index = visitFirst ? first : second;
+          t1 = visitFirst ? std::min(t1, tpHi) : t1;
+          continue;
+        }
       }
-      const float tp = (split - o) * rcp[axis];
-      const float err = std::fabs(tp) * kWiden;
-      const float tpLo = tp - err, tpHi = tp + err;
-      // The ray is below the plane for t < tp when it moves up, above it when it moves down, so
-      // the sign of d alone orders the children: this also holds for a ray starting on the plane,
-      // whose first child is then seen on [t0, 0], where a planar triangle at t = 0 may lie.
-      const bool belowFirst = d > 0.0f;
-      const std::uint32_t first = belowFirst ? below : above;
-      const std::uint32_t second = belowFirst ? above : below;
-      const bool visitFirst = tpHi >= t0, visitSecond = tpLo <= t1;
-      // Branch-free: which children a ray visits is a coin toss to the branch predictor. Where
-      // only one child is visited, narrowing its interval by the plane changes nothing (tpHi > t1
-      // when the second is not visited, tpLo < t0 when the first is not), so the same updates
-      // serve every case; the entry written above the stack top is live only when both are.
-      stack[top] = {second, std::max(t0, tpLo), t1};
-      top += visitFirst & visitSecond;
-      index = visitFirst ? first : second;
-      t1 = visitFirst ? std::min(t1, tpHi) : t1;
-      continue;
-    }
-
-    const std::uint32_t* entries = indices.data() + node.indexOffset();
-    // The triangles are stored in leaf order, but a triangle in several leaves lies next to the
-    // first only, and a 40-byte triangle may straddle two lines: request them all before testing.
-    for (std::uint32_t i = 0, n = node.triangleCount(); i < n; ++i)
-      __builtin_prefetch(&tris[entries[i]]);
-    for (std::uint32_t i = 0, n = node.triangleCount(); i < n; ++i) {
-      float t, u, v;
-      const bool found =
-          Test == TriangleTest::Watertight
-              ? intersectWatertight(wr, tris[entries[i]].triangle, tMin, best, t, u, v)
-              : intersectMollerTrumbore(ray, tris[entries[i]].triangle, tMin, best, t, u, v);
-      if (!found) continue;
-      hit = {t, u, v, tris[entries[i]].id};
-      if constexpr (AnyHit) return hit;
-      best = t;
+    } else {
+      const std::uint32_t* entries = indices.data() + node.indexOffset();
+      // The triangles are stored in leaf order, but a triangle in several leaves lies next to
+      // the first only, and a 40-byte triangle may straddle two lines: request them all before
+      // testing.
+      for (std::uint32_t i = 0, n = node.triangleCount(); i < n; ++i)
+        __builtin_prefetch(&tris[entries[i]]);
+      for (std::uint32_t i = 0, n = node.triangleCount(); i < n; ++i) {
+        float t, u, v;
+        const bool found =
+            Test == TriangleTest::Watertight
+                ? intersectWatertight(wr, tris[entries[i]].triangle, tMin, best, t, u, v)
+                : intersectMollerTrumbore(ray, tris[entries[i]].triangle, tMin, best, t, u, v);
+        if (!found) continue;
+        hit = {t, u, v, tris[entries[i]].id};
+        if constexpr (AnyHit) return hit;
+        best = t;
+      }
     }
     // Pop the next cell; those starting beyond the closest hit cannot hold a closer one.
     do {

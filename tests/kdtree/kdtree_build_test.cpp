@@ -30,7 +30,8 @@ TEST(KdTree, StatsDescribeTheNodeArray) {
   const Stats& s = tree.stats();
   EXPECT_EQ(s.triangles, tris.size());
   EXPECT_EQ(s.nodes, tree.nodeWords().size());
-  EXPECT_EQ(s.nodes, 2 * s.leaves - 1);  // a full binary tree
+  EXPECT_EQ(s.nodes + s.foldedEmptyLeaves, 2 * s.leaves - 1);  // a full binary tree, once unfolded
+  EXPECT_GT(s.foldedEmptyLeaves, 0u);
   EXPECT_EQ(s.indices, tree.leafIndices().size());
   EXPECT_GE(s.indices, tris.size());  // every triangle in at least one leaf
   EXPECT_EQ(s.bytes, s.nodes * 8 + s.indices * 4 + tris.size() * 40);
@@ -44,7 +45,11 @@ TEST(KdTree, StatsDescribeTheNodeArray) {
   std::size_t referenced = 0;
   for (std::uint64_t w : tree.nodeWords()) {
     const detail::NodeView n{w};
-    if (n.isLeaf()) referenced += n.triangleCount();
+    if (!n.isLeaf()) continue;
+    referenced += n.triangleCount();
+    // Folding leaves no empty leaf beside a sibling: a stored leaf is never empty (the root
+    // aside, which has triangles here).
+    EXPECT_GT(n.triangleCount(), 0u);
   }
   EXPECT_EQ(referenced, s.indices);
   EXPECT_NEAR(s.meanTrianglesPerLeaf, double(s.indices) / double(s.leaves - s.emptyLeaves), 1e-9);

@@ -49,8 +49,11 @@ struct Config {
 struct Stats {
   std::size_t triangles = 0;
   std::size_t nodes = 0;
-  std::size_t leaves = 0;
-  std::size_t emptyLeaves = 0;
+  std::size_t leaves = 0;       ///< cells, including the empty leaves folded into their parents
+  std::size_t emptyLeaves = 0;  ///< the same, empty ones only
+  /// Empty leaves stored as a flag in a one-sided parent instead of as a node (node.h): the node
+  /// array holds 2·leaves − 1 − foldedEmptyLeaves words.
+  std::size_t foldedEmptyLeaves = 0;
   std::size_t indices = 0;  ///< entries in the leaf index array (a triangle may be in many leaves)
   int maxDepth = 0;
   double meanLeafDepth = 0.0;
