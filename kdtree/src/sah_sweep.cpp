@@ -2,7 +2,7 @@
 
 namespace kdt::detail {
 
-SplitChoice findBestSplit(const EventList (&events)[3], const Aabb& box, std::size_t n,
+SplitChoice findBestSplit(const EventSpan (&events)[3], const Aabb& box, std::size_t n,
                           const Config& config) {
   SplitChoice best;
   const Vec3 e = box.extent();
@@ -10,24 +10,26 @@ SplitChoice findBestSplit(const EventList (&events)[3], const Aabb& box, std::si
   for (int axis = 0; axis < 3; ++axis) {
     if (!(box.hi[axis] > box.lo[axis])) continue;
     const AxisCost cost(config, box, axis);
-    const float lo = box.lo[axis], hi = box.hi[axis];
-    const EventList& list = events[axis];
-    const std::size_t size = list.size();
+    // Positions compared as ordered keys: the same order as the floats, without decoding.
+    const std::uint32_t lo = orderedBits(box.lo[axis]), hi = orderedBits(box.hi[axis]);
+    const Event* list = events[axis].data;
+    const std::size_t size = events[axis].size;
     std::size_t nl = 0, nr = n;
     for (std::size_t i = 0; i < size;) {
-      const float p = list[i].pos;
-      std::size_t ends = 0, planars = 0, starts = 0;
-      for (; i < size && list[i].pos == p && list[i].type() == EventType::End; ++i) ++ends;
-      for (; i < size && list[i].pos == p && list[i].type() == EventType::Planar; ++i) ++planars;
-      for (; i < size && list[i].pos == p && list[i].type() == EventType::Start; ++i) ++starts;
+      const std::uint32_t p = list[i].posKey();
+      // Counts of the end, planar and start events at p (they are sorted by type within p).
+      std::size_t count[3] = {0, 0, 0};
+      for (; i < size && list[i].posKey() == p; ++i) ++count[(list[i].key >> 30) & 3u];
+      const std::size_t ends = count[0], planars = count[1], starts = count[2];
       nr -= planars + ends;
       if (p > lo && p < hi) {
         // The triangles in the plane are costed on each side and put on the cheaper (W&H §4.1).
-        const double left = cost(p, nl + planars, nr);
-        const double right = planars ? cost(p, nl, nr + planars) : left;
+        const float pos = fromOrderedBits(p);
+        const double left = cost(pos, nl + planars, nr);
+        const double right = planars ? cost(pos, nl, nr + planars) : left;
         const bool planarLeft = left <= right;
         const double c = planarLeft ? left : right;
-        if (!best.found || c < best.cost) best = {true, axis, p, planarLeft, c};
+        if (!best.found || c < best.cost) best = {true, axis, pos, planarLeft, c};
       }
       nl += starts + planars;
     }

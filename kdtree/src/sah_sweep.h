@@ -54,7 +54,7 @@ class AxisCost {
 };
 
 /// The cheapest plane strictly inside `box` for the node's `n` triangles.
-SplitChoice findBestSplit(const EventList (&events)[3], const Aabb& box, std::size_t n,
+SplitChoice findBestSplit(const EventSpan (&events)[3], const Aabb& box, std::size_t n,
                           const Config& config);
 
 }  // namespace kdt::detail

@@ -1,0 +1,284 @@
+// Wald & Havran's sweep build over one subtree. The subtree's triangles are numbered 0..n−1 (in
+// the order of their ids, so the event order, which breaks ties by triangle, is the same as with
+// the ids) and copied, so that the classification flags and the triangles that straddlers are
+// clipped from are small arrays that stay in cache. The event lists of the nodes on the current
+// path live in one per-thread stack (Arena): a split pushes its children's lists and pops them
+// when both are built, so the build allocates nothing per node.
+#include "sweep_build.h"
+
+#include <algorithm>
+#include <thread>
+
+#include "clip.h"
+#include "events.h"
+#include "sah_sweep.h"
+
+namespace kdt::detail {
+namespace {
+
+enum Side : std::uint8_t { kBoth = 0, kLeft = 1, kRight = 2 };
+
+/// The subtree's triangles: the caller's index of each, and a copy of it.
+struct LocalTriangles {
+  std::vector<std::uint32_t> id;
+  std::vector<Triangle> tris;
+};
+
+/// A node's event lists, as ranges of its thread's Arena.
+struct SweepNode {
+  std::size_t begin[3] = {0, 0, 0};
+  std::size_t size[3] = {0, 0, 0};
+  Aabb box;
+  std::size_t count = 0;  ///< triangles, i.e. start and planar events on any one axis
+};
+
+/// One thread's working memory: the stack of event lists, the classification flags (all kBoth
+/// between splits) and the scratch lists of a split.
+class Arena {
+ public:
+  Arena(std::size_t triangles, MemoryTracker& memory) : flags(triangles, kBoth), memory_(memory) {
+    memory_.add(flags.size());
+  }
+  ~Arena() { memory_.remove(flags.size() + events.capacity() * sizeof(Event)); }
+  Arena(const Arena&) = delete;
+  Arena& operator=(const Arena&) = delete;
+
+  /// Pushes room for `n` events; returns its offset. Offsets stay valid when the stack grows.
+  std::size_t push(std::size_t n) {
+    const std::size_t at = top;
+    top += n;
+    if (top > events.size()) {
+      const std::size_t before = events.capacity();
+      events.resize(std::max(top, 2 * events.size()));
+      memory_.add((events.capacity() - before) * sizeof(Event));
+    }
+    return at;
+  }
+
+  EventList events;
+  std::size_t top = 0;
+  std::vector<std::uint8_t> flags;
+  std::vector<std::uint32_t> straddlers;
+  EventList fresh[2][3];  ///< the clipped straddlers' events, per child and axis
+
+ private:
+  MemoryTracker& memory_;
+};
+
+class SweepBuilder {
+ public:
+  SweepBuilder(const BuildContext& ctx, const LocalTriangles& local) : ctx_(ctx), local_(local) {}
+
+  void build(Arena& arena, const SweepNode& node, int depth, int threads, Subtree& out) const;
+
+ private:
+  void leaf(const Arena& arena, const SweepNode& node, Subtree& out) const;
+  void split(Arena& arena, const SweepNode& node, const SplitChoice& s, SweepNode& left,
+             SweepNode& right) const;
+  void clipStraddlers(Arena& arena, SweepNode (&child)[2]) const;
+
+  const BuildContext& ctx_;
+  const LocalTriangles& local_;
+};
+
+void SweepBuilder::leaf(const Arena& arena, const SweepNode& node, Subtree& out) const {
+  if (node.count > kMaxPayload || out.indices.size() > 0xFFFFFFFFu - node.count)
+    throw std::length_error("kd-tree: too many triangle references");
+  out.nodes.push_back(makeLeaf(static_cast<std::uint32_t>(node.count),
+                               static_cast<std::uint32_t>(out.indices.size())));
+  const Event* list = arena.events.data() + node.begin[0];
+  for (std::size_t i = 0; i < node.size[0]; ++i)
+    if (list[i].type() != EventType::End) out.indices.push_back(local_.id[list[i].tri()]);
+}
+
+/// Classifies the node's triangles against the plane (Wald & Havran, Algorithm 5: a triangle whose
+/// end is at or below p is left only, one whose start is at or above p right only, one in the plane
+/// goes to the side the sweep chose, the rest straddle) and copies the one-sided events, in order,
+/// to the children's lists, which are pushed onto the arena.
+void SweepBuilder::split(Arena& arena, const SweepNode& node, const SplitChoice& s, SweepNode& left,
+                         SweepNode& right) const {
+  std::uint8_t* flags = arena.flags.data();
+  const std::uint32_t p = orderedBits(s.pos);
+  const Event* onAxis = arena.events.data() + node.begin[s.axis];
+  const std::size_t onAxisSize = node.size[s.axis];
+  for (std::size_t i = 0; i < onAxisSize; ++i) {
+    const Event e = onAxis[i];
+    std::uint8_t& f = flags[e.tri()];
+    switch (e.type()) {
+      case EventType::End:
+        if (e.posKey() <= p) f = kLeft;
+        break;
+      case EventType::Start:
+        if (e.posKey() >= p) f = kRight;
+        break;
+      case EventType::Planar:
+        f = (e.posKey() < p || (e.posKey() == p && s.planarLeft)) ? kLeft : kRight;
+        break;
+    }
+  }
+  arena.straddlers.clear();
+  for (std::size_t i = 0; i < onAxisSize; ++i) {
+    const Event e = onAxis[i];
+    if (e.type() == EventType::End) continue;
+    const std::uint8_t f = flags[e.tri()];
+    left.count += f == kLeft;
+    right.count += f == kRight;
+    if (f == kBoth) arena.straddlers.push_back(e.tri());
+  }
+  // Room for every event on either side and for the straddlers' clipped events (at most two per
+  // straddler and side): cheaper than a counting pass.
+  for (int a = 0; a < 3; ++a) {
+    left.begin[a] = arena.push(node.size[a] + 2 * arena.straddlers.size());
+    right.begin[a] = arena.push(node.size[a] + 2 * arena.straddlers.size());
+  }
+  Event* events = arena.events.data();
+  for (int a = 0; a < 3; ++a) {
+    const Event* src = events + node.begin[a];
+    Event* l = events + left.begin[a];
+    Event* r = events + right.begin[a];
+    std::size_t nl = 0, nr = 0;
+    for (std::size_t i = 0; i < node.size[a]; ++i) {
+      const Event e = src[i];
+      const std::uint8_t f = flags[e.tri()];
+      l[nl] = e;
+      r[nr] = e;
+      nl += f == kLeft;
+      nr += f == kRight;
+    }
+    left.size[a] = nl;
+    right.size[a] = nr;
+  }
+  // The pushes may have moved the stack.
+  const Event* moved = events + node.begin[s.axis];
+  for (std::size_t i = 0; i < onAxisSize; ++i) flags[moved[i].tri()] = kBoth;
+  left.box = node.box;
+  right.box = node.box;
+  left.box.hi[s.axis] = s.pos;
+  right.box.lo[s.axis] = s.pos;
+}
+
+/// Perfect splits: each straddling triangle's events in a child come from its clipped bounds.
+/// These few events are sorted on their own and merged into the child's sorted lists.
+void SweepBuilder::clipStraddlers(Arena& arena, SweepNode (&child)[2]) const {
+  for (auto& perChild : arena.fresh)
+    for (EventList& f : perChild) f.clear();
+  Event buffer[2];
+  for (std::uint32_t t : arena.straddlers)
+    for (int c = 0; c < 2; ++c) {
+      const Aabb b = clipTriangleBounds(local_.tris[t], child[c].box);
+      if (b.empty()) continue;
+      ++child[c].count;
+      for (int a = 0; a < 3; ++a)
+        arena.fresh[c][a].insert(arena.fresh[c][a].end(), buffer,
+                                 buffer + writeEvents(buffer, t, b, a));
+    }
+  for (int c = 0; c < 2; ++c)
+    for (int a = 0; a < 3; ++a) {
+      EventList& fresh = arena.fresh[c][a];
+      if (fresh.empty()) continue;
+      std::sort(fresh.begin(), fresh.end());
+      // Merged from the back within the room pushed for the list.
+      Event* list = arena.events.data() + child[c].begin[a];
+      std::size_t i = child[c].size[a], j = fresh.size(), w = i + j;
+      child[c].size[a] = w;
+      while (j > 0) {
+        if (i > 0 && fresh[j - 1] < list[i - 1])
+          list[--w] = list[--i];
+        else
+          list[--w] = fresh[--j];
+      }
+    }
+}
+
+void SweepBuilder::build(Arena& arena, const SweepNode& node, int depth, int threads,
+                         Subtree& out) const {
+  SplitChoice s;
+  if (node.count > 0 && depth < ctx_.maxDepth) {
+    const Event* events = arena.events.data();
+    const EventSpan spans[3] = {{events + node.begin[0], node.size[0]},
+                                {events + node.begin[1], node.size[1]},
+                                {events + node.begin[2], node.size[2]}};
+    s = findBestSplit(spans, node.box, node.count, ctx_.config);
+  }
+  // Automatic termination (Wald & Havran §4.4): split only where the SAH expects a gain.
+  if (!s.found || s.cost > double(ctx_.config.intersectionCost) * double(node.count)) {
+    leaf(arena, node, out);
+    return;
+  }
+  const std::size_t mark = arena.top;
+  SweepNode child[2];
+  split(arena, node, s, child[0], child[1]);
+  clipStraddlers(arena, child);
+  const bool parallel = threads > 1 && node.count >= kParallelMinTriangles;
+  const std::size_t self = out.nodes.size();
+  out.nodes.push_back(0);
+  std::uint32_t above;
+  if (!parallel) {
+    above = forkChildren(
+        false, out, [&](Subtree& o) { build(arena, child[0], depth + 1, threads, o); },
+        [&](Subtree& o) { build(arena, child[1], depth + 1, threads, o); });
+  } else {
+    // The upper child's lists are copied to an arena of its own before the threads start.
+    Arena own(arena.flags.size(), ctx_.memory);
+    SweepNode moved = child[1];
+    for (int a = 0; a < 3; ++a) {
+      moved.begin[a] = own.push(child[1].size[a]);
+      std::copy_n(arena.events.data() + child[1].begin[a], child[1].size[a],
+                  own.events.data() + moved.begin[a]);
+    }
+    above = forkChildren(
+        true, out, [&](Subtree& o) { build(arena, child[0], depth + 1, threads - threads / 2, o); },
+        [&](Subtree& o) { build(own, moved, depth + 1, threads / 2, o); });
+  }
+  out.nodes[self] = makeInterior(s.axis, s.pos, above);
+  arena.top = mark;
+}
+
+/// Sorts in `threads` chunks at once and merges them: at a large sweep root this sort is the one
+/// step that is not split among subtrees.
+void parallelSort(Event* list, std::size_t n, int threads) {
+  const std::size_t chunks =
+      std::clamp<std::size_t>(threads, 1, std::max<std::size_t>(n / 65536, 1));
+  std::vector<std::size_t> cut(chunks + 1);
+  for (std::size_t c = 0; c <= chunks; ++c) cut[c] = n * c / chunks;
+  std::vector<std::thread> workers;
+  for (std::size_t c = 1; c < chunks; ++c)
+    workers.emplace_back([&, c] { std::sort(list + cut[c], list + cut[c + 1]); });
+  std::sort(list, list + cut[1]);
+  for (std::thread& w : workers) w.join();
+  for (std::size_t c = 1; c < chunks; ++c)
+    std::inplace_merge(list, list + cut[c], list + cut[c + 1]);
+}
+
+}  // namespace
+
+void sweepBuild(const BuildContext& ctx, const Ref* refs, std::size_t n, const Aabb& box, int depth,
+                int threads, Subtree& out) {
+  LocalTriangles local;
+  local.id.resize(n);
+  local.tris.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    local.id[i] = refs[i].tri;
+    local.tris[i] = ctx.tris[refs[i].tri];
+  }
+  const std::size_t localBytes = n * (sizeof(std::uint32_t) + sizeof(Triangle));
+  ctx.memory.add(localBytes);
+  {
+    Arena arena(n, ctx.memory);
+    SweepNode root;
+    root.box = box;
+    root.count = n;
+    for (int a = 0; a < 3; ++a) {
+      root.begin[a] = arena.push(2 * n);
+      Event* list = arena.events.data() + root.begin[a];
+      for (std::size_t i = 0; i < n; ++i)
+        root.size[a] +=
+            writeEvents(list + root.size[a], static_cast<std::uint32_t>(i), refs[i].box, a);
+      parallelSort(list, root.size[a], threads);
+    }
+    SweepBuilder(ctx, local).build(arena, root, depth, threads, out);
+  }
+  ctx.memory.remove(localBytes);
+}
+
+}  // namespace kdt::detail
