@@ -8,6 +8,7 @@
 #include "fold_empty_leaves.h"
 #include "leaf_order.h"
 #include "node.h"
+#include "pack_leaves.h"
 
 namespace kdt {
 namespace {
@@ -29,8 +30,10 @@ struct TreeWalk {
   void visit(std::uint32_t index, const Aabb& box, int depth) {
     const detail::NodeView node{nodes[index]};
     const double weight = rootArea > 0.0 ? box.surfaceArea() / rootArea : 1.0;
+    ++stats.nodes;
     if (node.isLeaf()) {
       ++stats.leaves;
+      stats.indices += node.triangleCount();
       if (node.triangleCount() == 0) ++stats.emptyLeaves;
       stats.maxDepth = std::max(stats.maxDepth, depth);
       depthSum += depth;
@@ -76,20 +79,18 @@ KdTree::KdTree(std::vector<Triangle> triangles, const Config& config) : config_(
     if (usable[i]) bounds_.extend(triangles[i].bounds());
   }
   detail::BuildOutput built = detail::buildSah(triangles, usable, bounds_, config_);
-  nodes_ = detail::foldEmptyLeaves(built.nodes);
-  built.nodes = {};
-  indices_ = std::move(built.indices);
-  triangles_ = detail::permuteToLeafOrder(nodes_, indices_, triangles);
+  const std::size_t peakBuildBytes = built.peakBytes;
+  nodes_ = detail::packLeafEntries(detail::foldEmptyLeaves(built.nodes), built.indices);
+  built = {};
+  triangles_ = detail::permuteToLeafOrder(nodes_, triangles);
   triangles = {};
   stats_.buildSeconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
   stats_.triangles = triangles_.size();
-  stats_.nodes = nodes_.size();
-  stats_.indices = indices_.size();
-  stats_.peakBuildBytes = built.peakBytes;
-  stats_.bytes = nodes_.size() * sizeof(std::uint64_t) + indices_.size() * sizeof(std::uint32_t) +
-                 triangles_.size() * sizeof(detail::LeafTriangle);
+  stats_.peakBuildBytes = peakBuildBytes;
+  stats_.bytes =
+      nodes_.size() * sizeof(std::uint64_t) + triangles_.size() * sizeof(detail::LeafTriangle);
   if (nodes_.empty()) return;
   TreeWalk walk{nodes_, config_, bounds_.surfaceArea(), stats_};
   walk.visit(0, bounds_, 0);
@@ -102,6 +103,17 @@ std::vector<Triangle> KdTree::triangles() const {
   std::vector<Triangle> inInputOrder(triangles_.size());
   for (const detail::LeafTriangle& t : triangles_) inInputOrder[t.id] = t.triangle;
   return inInputOrder;
+}
+
+std::vector<std::uint32_t> KdTree::leafIndices() const {
+  std::vector<std::uint32_t> entries;
+  detail::forEachPackedNode(nodes_, [&](std::size_t index) {
+    const detail::NodeView node{nodes_[index]};
+    if (!node.isLeaf()) return;
+    for (std::uint32_t i = 0; i < node.triangleCount(); ++i)
+      entries.push_back(detail::leafEntry(nodes_.data() + index, i));
+  });
+  return entries;
 }
 
 std::vector<std::uint32_t> KdTree::triangleIds() const {

@@ -10,12 +10,11 @@
 
 namespace kdt::detail {
 
-/// `triangles` in leaf order, each with its input index, and `indices` rewritten to point into
-/// the result. Triangles in no leaf (the degenerate ones) follow in input order, so every id is
-/// kept. A function of the node and index arrays alone, so it is the same for any build thread
-/// count.
-std::vector<LeafTriangle> permuteToLeafOrder(const std::vector<std::uint64_t>& nodes,
-                                             std::vector<std::uint32_t>& indices,
+/// `triangles` in leaf order, each with its input index, and the entries of the packed leaves in
+/// `nodes` (pack_leaves.h) rewritten to point into the result. Triangles in no leaf (the degenerate
+/// ones) follow in input order, so every id is kept. A function of the node and index arrays alone,
+/// so it is the same for any build thread count.
+std::vector<LeafTriangle> permuteToLeafOrder(std::vector<std::uint64_t>& nodes,
                                              const std::vector<Triangle>& triangles);
 
 }  // namespace kdt::detail

@@ -9,6 +9,12 @@
 // node (kdtree/src/fold_empty_leaves.h): its only child is then the next node, whichever side it
 // is on, and the payload says which side is empty. Payloads 0 and 1 are free for this because a
 // real child above is never node 0 or 1 (it follows the root and the child below).
+//
+// In the finished tree a leaf's entries (indices into the stored triangles) follow the leaf in the
+// node array (kdtree/src/pack_leaves.h): the first in the leaf word's high half, where the build's
+// leaves hold an offset into a separate index array, the rest two to a word, low half first. So the
+// entries arrive with the leaf's own cache line, one dependent load sooner than from an array of
+// their own. Walks that step through the array word by word skip leafWordCount() words per leaf.
 #pragma once
 
 #include <bit>
@@ -37,6 +43,23 @@ struct NodeView {
   float split() const { return std::bit_cast<float>(static_cast<std::uint32_t>(word >> 32)); }
 };
 
+/// Words a packed leaf with `count` entries takes, itself included.
+inline std::uint32_t leafWordCount(std::uint32_t count) {
+  return 1 + count / 2;
+}
+
+/// Entry i of the packed leaf at `leaf`.
+inline std::uint32_t leafEntry(const std::uint64_t* leaf, std::uint32_t i) {
+  const std::uint32_t half = i + 1;
+  return static_cast<std::uint32_t>(leaf[half / 2] >> (32 * (half % 2)));
+}
+
+inline void setLeafEntry(std::uint64_t* leaf, std::uint32_t i, std::uint32_t entry) {
+  const std::uint32_t half = i + 1, shift = 32 * (half % 2);
+  std::uint64_t& word = leaf[half / 2];
+  word = (word & ~(std::uint64_t{0xFFFFFFFFu} << shift)) | (std::uint64_t{entry} << shift);
+}
+
 inline std::uint64_t makeLeaf(std::uint32_t count, std::uint32_t offset) {
   return (std::uint64_t{offset} << 32) | (std::uint64_t{count} << 2) | kLeafFlag;
 }
@@ -53,7 +76,8 @@ inline std::uint64_t makeOneSided(int axis, float split, std::uint32_t emptySide
 }
 
 /// Moves an interior node's child link or a leaf's index offset when a subtree built on its own is
-/// appended behind `nodeBase` nodes and `indexBase` indices. For trees before folding only.
+/// appended behind `nodeBase` nodes and `indexBase` indices. For the build's trees only (before
+/// folding and packing).
 inline std::uint64_t relocate(std::uint64_t word, std::uint32_t nodeBase, std::uint32_t indexBase) {
   const NodeView n{word};
   if (n.isLeaf()) return makeLeaf(n.triangleCount(), n.indexOffset() + indexBase);

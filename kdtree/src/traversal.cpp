@@ -48,9 +48,8 @@ struct StackEntry {
 
 /// The closest hit (AnyHit false) or the first hit found (AnyHit true) among the leaves' triangles.
 template <bool AnyHit, TriangleTest Test>
-Hit traverse(const std::vector<std::uint64_t>& nodes, const std::vector<std::uint32_t>& indices,
-             const std::vector<detail::LeafTriangle>& tris, const Aabb& bounds, const Ray& ray,
-             float tMin, float tMax) {
+Hit traverse(const std::vector<std::uint64_t>& nodes, const std::vector<detail::LeafTriangle>& tris,
+             const Aabb& bounds, const Ray& ray, float tMin, float tMax) {
   Hit hit;
   if (nodes.empty() || !finite(ray.org) || !finite(ray.dir) || !(tMin <= tMax)) return hit;
   if (ray.dir.x == 0.0f && ray.dir.y == 0.0f && ray.dir.z == 0.0f) return hit;
@@ -123,20 +122,20 @@ Hit traverse(const std::vector<std::uint64_t>& nodes, const std::vector<std::uin
         }
       }
     } else {
-      const std::uint32_t* entries = indices.data() + node.indexOffset();
-      // The triangles are stored in leaf order, but a triangle in several leaves lies next to
-      // the first only, and a 40-byte triangle may straddle two lines: request them all before
-      // testing.
-      for (std::uint32_t i = 0, n = node.triangleCount(); i < n; ++i)
-        __builtin_prefetch(&tris[entries[i]]);
-      for (std::uint32_t i = 0, n = node.triangleCount(); i < n; ++i) {
+      // The entries follow the leaf word (node.h). The triangles are stored in leaf order, but a
+      // triangle in several leaves lies next to the first only, and a 40-byte triangle may
+      // straddle two lines: request them all before testing.
+      const std::uint64_t* leaf = nodes.data() + index;
+      const std::uint32_t n = node.triangleCount();
+      for (std::uint32_t i = 0; i < n; ++i) __builtin_prefetch(&tris[detail::leafEntry(leaf, i)]);
+      for (std::uint32_t i = 0; i < n; ++i) {
+        const detail::LeafTriangle& stored = tris[detail::leafEntry(leaf, i)];
         float t, u, v;
-        const bool found =
-            Test == TriangleTest::Watertight
-                ? intersectWatertight(wr, tris[entries[i]].triangle, tMin, best, t, u, v)
-                : intersectMollerTrumbore(ray, tris[entries[i]].triangle, tMin, best, t, u, v);
+        const bool found = Test == TriangleTest::Watertight
+                               ? intersectWatertight(wr, stored.triangle, tMin, best, t, u, v)
+                               : intersectMollerTrumbore(ray, stored.triangle, tMin, best, t, u, v);
         if (!found) continue;
-        hit = {t, u, v, tris[entries[i]].id};
+        hit = {t, u, v, stored.id};
         if constexpr (AnyHit) return hit;
         best = t;
       }
@@ -156,19 +155,16 @@ Hit traverse(const std::vector<std::uint64_t>& nodes, const std::vector<std::uin
 
 Hit KdTree::intersect(const Ray& ray, float tMin, float tMax) const {
   if (config_.triangleTest == TriangleTest::Watertight)
-    return traverse<false, TriangleTest::Watertight>(nodes_, indices_, triangles_, bounds_, ray,
-                                                     tMin, tMax);
-  return traverse<false, TriangleTest::MollerTrumbore>(nodes_, indices_, triangles_, bounds_, ray,
-                                                       tMin, tMax);
+    return traverse<false, TriangleTest::Watertight>(nodes_, triangles_, bounds_, ray, tMin, tMax);
+  return traverse<false, TriangleTest::MollerTrumbore>(nodes_, triangles_, bounds_, ray, tMin,
+                                                       tMax);
 }
 
 bool KdTree::occluded(const Ray& ray, float tMin, float tMax) const {
   if (config_.triangleTest == TriangleTest::Watertight)
-    return traverse<true, TriangleTest::Watertight>(nodes_, indices_, triangles_, bounds_, ray,
-                                                    tMin, tMax)
+    return traverse<true, TriangleTest::Watertight>(nodes_, triangles_, bounds_, ray, tMin, tMax)
         .valid();
-  return traverse<true, TriangleTest::MollerTrumbore>(nodes_, indices_, triangles_, bounds_, ray,
-                                                      tMin, tMax)
+  return traverse<true, TriangleTest::MollerTrumbore>(nodes_, triangles_, bounds_, ray, tMin, tMax)
       .valid();
 }
 

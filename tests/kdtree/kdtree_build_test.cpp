@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "../../kdtree/src/node.h"
+#include "../../kdtree/src/pack_leaves.h"
 #include "kdtree_test_support.h"
 
 namespace kdt::testing {
@@ -29,12 +30,13 @@ TEST(KdTree, StatsDescribeTheNodeArray) {
   const KdTree tree(tris);
   const Stats& s = tree.stats();
   EXPECT_EQ(s.triangles, tris.size());
-  EXPECT_EQ(s.nodes, tree.nodeWords().size());
   EXPECT_EQ(s.nodes + s.foldedEmptyLeaves, 2 * s.leaves - 1);  // a full binary tree, once unfolded
   EXPECT_GT(s.foldedEmptyLeaves, 0u);
   EXPECT_EQ(s.indices, tree.leafIndices().size());
   EXPECT_GE(s.indices, tris.size());  // every triangle in at least one leaf
-  EXPECT_EQ(s.bytes, s.nodes * 8 + s.indices * 4 + tris.size() * 40);
+  // Each leaf's entries follow it in the node array, two to a word after the first.
+  EXPECT_EQ(s.bytes, tree.nodeWords().size() * 8 + tris.size() * 40);
+  EXPECT_LE(tree.nodeWords().size() * 8, s.nodes * 8 + s.indices * 4 + s.leaves * 4);
   EXPECT_LE(s.maxDepth, int(8 + 1.3 * std::log2(5000.0)));
   EXPECT_GT(s.meanLeafDepth, 5.0);
   EXPECT_GT(s.emptyLeaves, 0u);
@@ -42,15 +44,17 @@ TEST(KdTree, StatsDescribeTheNodeArray) {
   EXPECT_GT(s.buildSeconds, 0.0);
   // The SAH must expect far less work than testing everything (cost K_I·N for one leaf).
   EXPECT_LT(s.sahCost, 0.05 * Config{}.intersectionCost * tris.size());
-  std::size_t referenced = 0;
-  for (std::uint64_t w : tree.nodeWords()) {
-    const detail::NodeView n{w};
-    if (!n.isLeaf()) continue;
+  std::size_t referenced = 0, nodes = 0;
+  detail::forEachPackedNode(tree.nodeWords(), [&](std::size_t index) {
+    ++nodes;
+    const detail::NodeView n{tree.nodeWords()[index]};
+    if (!n.isLeaf()) return;
     referenced += n.triangleCount();
     // Folding leaves no empty leaf beside a sibling: a stored leaf is never empty (the root
     // aside, which has triangles here).
     EXPECT_GT(n.triangleCount(), 0u);
-  }
+  });
+  EXPECT_EQ(nodes, s.nodes);
   EXPECT_EQ(referenced, s.indices);
   EXPECT_NEAR(s.meanTrianglesPerLeaf, double(s.indices) / double(s.leaves - s.emptyLeaves), 1e-9);
 }

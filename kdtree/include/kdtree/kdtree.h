@@ -48,18 +48,20 @@ struct Config {
 /// Figures that describe a built tree.
 struct Stats {
   std::size_t triangles = 0;
-  std::size_t nodes = 0;
+  std::size_t nodes = 0;        ///< interior nodes and stored leaves
   std::size_t leaves = 0;       ///< cells, including the empty leaves folded into their parents
   std::size_t emptyLeaves = 0;  ///< the same, empty ones only
   /// Empty leaves stored as a flag in a one-sided parent instead of as a node (node.h): the node
   /// array holds 2·leaves − 1 − foldedEmptyLeaves words.
   std::size_t foldedEmptyLeaves = 0;
-  std::size_t indices = 0;  ///< entries in the leaf index array (a triangle may be in many leaves)
+  std::size_t indices = 0;  ///< leaf entries (a triangle may be in many leaves)
   int maxDepth = 0;
   double meanLeafDepth = 0.0;
   double meanTrianglesPerLeaf = 0.0;  ///< over non-empty leaves
   double sahCost = 0.0;               ///< expected cost of a random ray, in the Config's units
-  std::size_t bytes = 0;  ///< nodes + indices + stored triangles (40 bytes each, with the id)
+  /// The node array (nodes and the leaves' entries, kdtree/src/node.h) + stored triangles (40
+  /// bytes each, with the id).
+  std::size_t bytes = 0;
   std::size_t peakBuildBytes = 0;
   double buildSeconds = 0.0;
 };
@@ -95,17 +97,18 @@ class KdTree {
   /// The triangles in input order (a hit's prim indexes this), rebuilt from the stored ones, which
   /// are kept in leaf order: O(N), for tests and tools, not for the hot path.
   std::vector<Triangle> triangles() const;
-  /// The packed 8-byte nodes (layout in kdtree/src/node.h) and the leaves' entries, which index the
-  /// triangles in leaf order: for tests that compare trees and for memory accounting.
+  /// The node array: 8-byte nodes, each leaf followed by its entries (layout in
+  /// kdtree/src/node.h), for tests that compare trees and for memory accounting.
   const std::vector<std::uint64_t>& nodeWords() const { return nodes_; }
-  const std::vector<std::uint32_t>& leafIndices() const { return indices_; }
+  /// The leaves' entries, which index the triangles in leaf order, leaf after leaf in depth-first
+  /// order: O(N), for tests.
+  std::vector<std::uint32_t> leafIndices() const;
   /// For each triangle in leaf order (the order leafIndices() refers to), its input index.
   std::vector<std::uint32_t> triangleIds() const;
 
  private:
   struct Node;  // 8 bytes, defined in the build
   std::vector<std::uint64_t> nodes_;
-  std::vector<std::uint32_t> indices_;
   std::vector<detail::LeafTriangle> triangles_;  // in leaf order (kdtree/src/leaf_order.h)
   Aabb bounds_;
   Config config_;
