@@ -22,23 +22,22 @@ bool finite(Vec3 v) {
 }
 
 /// Clips the ray to the box. Axes along which the ray does not move are tested by position, so
-/// that 0·inf never turns into NaN.
-bool clipToBox(const Ray& ray, const Vec3& inv, const Aabb& box, float& t0, float& t1) {
+/// that 0·inf never turns into NaN. Min and max instead of a swap and an early exit: which slab
+/// distance is nearer is a coin toss to the branch predictor.
+inline bool clipToBox(const float org[3], const float dir[3], const float rcp[3], const Aabb& box,
+                      float& t0, float& t1) {
+  const float lo[3] = {box.lo.x, box.lo.y, box.lo.z}, hi[3] = {box.hi.x, box.hi.y, box.hi.z};
   for (int a = 0; a < 3; ++a) {
-    if (ray.dir[a] == 0.0f) {
-      if (ray.org[a] < box.lo[a] || ray.org[a] > box.hi[a]) return false;
+    if (dir[a] == 0.0f) {
+      if (org[a] < lo[a] || org[a] > hi[a]) return false;
       continue;
     }
-    float tn = (box.lo[a] - ray.org[a]) * inv[a];
-    float tf = (box.hi[a] - ray.org[a]) * inv[a];
-    if (tn > tf) std::swap(tn, tf);
-    tn -= std::fabs(tn) * kWiden;
-    tf += std::fabs(tf) * kWiden;
-    t0 = std::max(t0, tn);
-    t1 = std::min(t1, tf);
-    if (t0 > t1) return false;
+    const float tLo = (lo[a] - org[a]) * rcp[a], tHi = (hi[a] - org[a]) * rcp[a];
+    const float tn = std::min(tLo, tHi), tf = std::max(tLo, tHi);
+    t0 = std::max(t0, tn - std::fabs(tn) * kWiden);
+    t1 = std::min(t1, tf + std::fabs(tf) * kWiden);
   }
-  return true;
+  return t0 <= t1;
 }
 
 struct StackEntry {
@@ -53,15 +52,14 @@ Hit traverse(const std::vector<std::uint64_t>& nodes, const std::vector<detail::
   Hit hit;
   if (nodes.empty() || !finite(ray.org) || !finite(ray.dir) || !(tMin <= tMax)) return hit;
   if (ray.dir.x == 0.0f && ray.dir.y == 0.0f && ray.dir.z == 0.0f) return hit;
-  const Vec3 inv{1.0f / ray.dir.x, 1.0f / ray.dir.y, 1.0f / ray.dir.z};
-  float t0 = tMin, t1 = tMax;
-  if (!clipToBox(ray, inv, bounds, t0, t1)) return hit;
-  const WatertightRay wr(ray);
-  float best = tMax;
   // Plain arrays: indexing Vec3 by a run-time axis compiles to a chain of selects.
   const float org[3] = {ray.org.x, ray.org.y, ray.org.z};
   const float dir[3] = {ray.dir.x, ray.dir.y, ray.dir.z};
-  const float rcp[3] = {inv.x, inv.y, inv.z};
+  const float rcp[3] = {1.0f / ray.dir.x, 1.0f / ray.dir.y, 1.0f / ray.dir.z};
+  float t0 = tMin, t1 = tMax;
+  if (!clipToBox(org, dir, rcp, bounds, t0, t1)) return hit;
+  const WatertightRay wr(ray);
+  float best = tMax;
 
   StackEntry stack[kStackSize];
   int top = 0;
