@@ -8,6 +8,7 @@
 
 #include "kdtree/kdtree.h"
 #include "node.h"
+#include "watertight4.h"
 
 namespace kdt {
 namespace {
@@ -126,7 +127,25 @@ Hit traverse(const std::vector<std::uint64_t>& nodes, const std::vector<detail::
       const std::uint64_t* leaf = nodes.data() + index;
       const std::uint32_t n = node.triangleCount();
       for (std::uint32_t i = 0; i < n; ++i) __builtin_prefetch(&tris[detail::leafEntry(leaf, i)]);
-      for (std::uint32_t i = 0; i < n; ++i) {
+      std::uint32_t i = 0;
+      if constexpr (Test == TriangleTest::Watertight) {
+        // Four at a time where that fills at least three lanes (watertight4.h); the last
+        // triangle fills the lanes left over.
+        for (; n >= 3 && i < n; i += 4) {
+          const Triangle* group[4];
+          const detail::LeafTriangle* stored[4];
+          for (std::uint32_t k = 0; k < 4; ++k) {
+            stored[k] = &tris[detail::leafEntry(leaf, std::min(i + k, n - 1))];
+            group[k] = &stored[k]->triangle;
+          }
+          const detail::LaneHit lane = detail::intersectWatertight4<AnyHit>(wr, group, tMin, best);
+          if (lane.lane < 0) continue;
+          hit = {lane.t, lane.u, lane.v, stored[lane.lane]->id};
+          if constexpr (AnyHit) return hit;
+          best = lane.t;
+        }
+      }
+      for (; i < n; ++i) {
         const detail::LeafTriangle& stored = tris[detail::leafEntry(leaf, i)];
         float t, u, v;
         const bool found = Test == TriangleTest::Watertight

@@ -1,0 +1,80 @@
+// The watertight test of triangle_intersect.h on four triangles at once, one per SIMD lane (GCC
+// and Clang vector extensions, so it compiles to SSE, NEON or scalar code alike). Each lane does
+// the scalar test's operations in the same order on the same floats, so t, u and v are the same
+// bits as one scalar test would give; where any lane needs the double-precision fallback (an edge
+// function exactly zero), the four triangles go through the scalar test instead. The gain is
+// fewer unpredictable branches: on incoherent rays whether a ray passes a triangle is a coin
+// toss, one misprediction per triangle for the scalar test, one per four here.
+#pragma once
+
+#include <cstdint>
+#include <cstring>
+
+#include "kdtree/triangle_intersect.h"
+
+namespace kdt::detail {
+
+using Float4 = float __attribute__((vector_size(16)));
+using Int4 = std::int32_t __attribute__((vector_size(16)));
+
+struct LaneHit {
+  int lane = -1;  ///< the lane of the closest hit (AnyHit: of a hit), −1 for none
+  float t = 0.0f, u = 0.0f, v = 0.0f;
+};
+
+/// Tests `tri[0..3]` (repeat one to fill lanes) against the ray with t in [tMin, tMax].
+template <bool AnyHit>
+inline LaneHit intersectWatertight4(const WatertightRay& r, const Triangle* const tri[4],
+                                    float tMin, float tMax) {
+  Float4 a[3], b[3], c[3];
+  const float org[3] = {r.org.x, r.org.y, r.org.z};
+  for (int k = 0; k < 3; ++k) {
+    a[k] = Float4{tri[0]->v0[k], tri[1]->v0[k], tri[2]->v0[k], tri[3]->v0[k]} - org[k];
+    b[k] = Float4{tri[0]->v1[k], tri[1]->v1[k], tri[2]->v1[k], tri[3]->v1[k]} - org[k];
+    c[k] = Float4{tri[0]->v2[k], tri[1]->v2[k], tri[2]->v2[k], tri[3]->v2[k]} - org[k];
+  }
+  const Float4 ax = a[r.kx] - r.sx * a[r.kz], ay = a[r.ky] - r.sy * a[r.kz];
+  const Float4 bx = b[r.kx] - r.sx * b[r.kz], by = b[r.ky] - r.sy * b[r.kz];
+  const Float4 cx = c[r.kx] - r.sx * c[r.kz], cy = c[r.ky] - r.sy * c[r.kz];
+  const Float4 u = cx * by - cy * bx, v = ax * cy - ay * cx, w = bx * ay - by * ax;
+
+  LaneHit hit;
+  const Int4 zero = (u == 0.0f) | (v == 0.0f) | (w == 0.0f);
+  if (zero[0] | zero[1] | zero[2] | zero[3]) {
+    for (int lane = 0; lane < 4; ++lane) {
+      float t, uu, vv;
+      if (!intersectWatertight(r, *tri[lane], tMin, tMax, t, uu, vv)) continue;
+      if (hit.lane >= 0 && !(t < hit.t)) continue;
+      hit = {lane, t, uu, vv};
+      if constexpr (AnyHit) return hit;
+    }
+    return hit;
+  }
+  const Int4 outside =
+      ((u < 0.0f) | (v < 0.0f) | (w < 0.0f)) & ((u > 0.0f) | (v > 0.0f) | (w > 0.0f));
+  const Float4 det = u + v + w;
+  const Float4 az = r.sz * a[r.kz], bz = r.sz * b[r.kz], cz = r.sz * c[r.kz];
+  const Float4 t = u * az + v * bz + w * cz;
+  // xorSign(t, det) and |det| lane by lane, on the bit patterns.
+  Int4 tBits, detBits;
+  std::memcpy(&tBits, &t, 16);
+  std::memcpy(&detBits, &det, 16);
+  const Int4 signBit = Int4{} + static_cast<std::int32_t>(0x80000000u);
+  const Int4 scaledBits = tBits ^ (detBits & signBit), absDetBits = detBits & ~signBit;
+  Float4 tScaled, absDet;
+  std::memcpy(&tScaled, &scaledBits, 16);
+  std::memcpy(&absDet, &absDetBits, 16);
+  const Int4 inRange = (tScaled >= tMin * absDet) & (tScaled <= tMax * absDet);
+  const Int4 valid = ~outside & (det != 0.0f) & inRange;
+  if (!(valid[0] | valid[1] | valid[2] | valid[3])) return hit;
+  const Float4 rcpDet = 1.0f / det;
+  const Float4 tHit = t * rcpDet;
+  for (int lane = 0; lane < 4; ++lane) {
+    if (!valid[lane] || (hit.lane >= 0 && !(tHit[lane] < hit.t))) continue;
+    hit = {lane, tHit[lane], v[lane] * rcpDet[lane], w[lane] * rcpDet[lane]};
+    if constexpr (AnyHit) return hit;
+  }
+  return hit;
+}
+
+}  // namespace kdt::detail
