@@ -127,11 +127,10 @@ Hit traverse(const std::vector<std::uint64_t>& nodes, const std::vector<detail::
       const std::uint64_t* leaf = nodes.data() + index;
       const std::uint32_t n = node.triangleCount();
       for (std::uint32_t i = 0; i < n; ++i) __builtin_prefetch(&tris[detail::leafEntry(leaf, i)]);
-      std::uint32_t i = 0;
       if constexpr (Test == TriangleTest::Watertight) {
-        // Four at a time where that fills at least three lanes (watertight4.h); the last
-        // triangle fills the lanes left over.
-        for (; n >= 3 && i < n; i += 4) {
+        // Four at a time (watertight4.h), the last triangle filling the lanes left over: even a
+        // leaf of one or two triangles measured no slower that way than with the scalar test.
+        for (std::uint32_t i = 0; i < n; i += 4) {
           const Triangle* group[4];
           const detail::LeafTriangle* stored[4];
           for (std::uint32_t k = 0; k < 4; ++k) {
@@ -144,17 +143,15 @@ Hit traverse(const std::vector<std::uint64_t>& nodes, const std::vector<detail::
           if constexpr (AnyHit) return hit;
           best = lane.t;
         }
-      }
-      for (; i < n; ++i) {
-        const detail::LeafTriangle& stored = tris[detail::leafEntry(leaf, i)];
-        float t, u, v;
-        const bool found = Test == TriangleTest::Watertight
-                               ? intersectWatertight(wr, stored.triangle, tMin, best, t, u, v)
-                               : intersectMollerTrumbore(ray, stored.triangle, tMin, best, t, u, v);
-        if (!found) continue;
-        hit = {t, u, v, stored.id};
-        if constexpr (AnyHit) return hit;
-        best = t;
+      } else {
+        for (std::uint32_t i = 0; i < n; ++i) {
+          const detail::LeafTriangle& stored = tris[detail::leafEntry(leaf, i)];
+          float t, u, v;
+          if (!intersectMollerTrumbore(ray, stored.triangle, tMin, best, t, u, v)) continue;
+          hit = {t, u, v, stored.id};
+          if constexpr (AnyHit) return hit;
+          best = t;
+        }
       }
     }
     // Pop the next cell; those starting beyond the closest hit cannot hold a closer one.
