@@ -16,7 +16,7 @@ struct AxisBins {
 
 }  // namespace
 
-SplitChoice findBinnedSplit(const std::vector<Ref>& refs, const Aabb& box, const Config& config) {
+SplitChoice findBinnedSplit(const Ref* refs, std::size_t n, const Aabb& box, const Config& config) {
   SplitChoice best;
   const int bins = std::clamp(config.bins, 2, kMaxBins);
   const Vec3 e = box.extent();
@@ -33,12 +33,11 @@ SplitChoice findBinnedSplit(const std::vector<Ref>& refs, const Aabb& box, const
     // The clamp also catches the float product rounding up to `bins` at the box's top.
     return std::clamp(static_cast<int>((x - lo[a]) * scale[a]), 0, bins - 1);
   };
-  for (const Ref& r : refs)
+  for (std::size_t i = 0; i < n; ++i)
     for (int a = 0; a < 3; ++a) {
-      ++count[a].starts[bin(a, r.box.lo[a])];
-      ++count[a].ends[bin(a, r.box.hi[a])];
+      ++count[a].starts[bin(a, refs[i].box.lo[a])];
+      ++count[a].ends[bin(a, refs[i].box.hi[a])];
     }
-  const std::size_t n = refs.size();
   for (int a = 0; a < 3; ++a) {
     if (!live[a]) continue;
     const AxisCost cost(config, box, a);
@@ -51,32 +50,39 @@ SplitChoice findBinnedSplit(const std::vector<Ref>& refs, const Aabb& box, const
       const float p = static_cast<float>(box.lo[a] + width * j);
       if (!(p > box.lo[a] && p < box.hi[a])) continue;
       const double c = cost(p, nl, nr);
-      if (!best.found || c < best.cost) best = {true, a, p, false, c};
+      if (!best.found || c < best.cost) best = {true, a, p, false, c, nl, nr};
     }
   }
   return best;
 }
 
-void partitionRefs(const std::vector<Ref>& refs, const std::vector<Triangle>& tris,
-                   const SplitChoice& s, const Aabb& leftBox, const Aabb& rightBox,
-                   std::vector<Ref>& left, std::vector<Ref>& right) {
+std::pair<std::size_t, std::size_t> partitionRefs(Ref* refs, std::size_t n,
+                                                  const std::vector<Triangle>& tris,
+                                                  const SplitChoice& s, const Aabb& leftBox,
+                                                  const Aabb& rightBox, Ref* right) {
   const int a = s.axis;
   const float p = s.pos;
-  for (const Ref& r : refs) {
+  std::size_t nl = 0, nr = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Ref r = refs[i];
     const float lo = r.box.lo[a], hi = r.box.hi[a];
     if (lo == hi && lo == p) {
-      (s.planarLeft ? left : right).push_back(r);
+      if (s.planarLeft)
+        refs[nl++] = r;
+      else
+        right[nr++] = r;
     } else if (hi <= p) {
-      left.push_back(r);
+      refs[nl++] = r;
     } else if (lo >= p) {
-      right.push_back(r);
+      right[nr++] = r;
     } else {
       const Aabb l = clipTriangleBounds(tris[r.tri], leftBox);
       const Aabb rr = clipTriangleBounds(tris[r.tri], rightBox);
-      if (!l.empty()) left.push_back({l, r.tri});
-      if (!rr.empty()) right.push_back({rr, r.tri});
+      if (!l.empty()) refs[nl++] = {l, r.tri};
+      if (!rr.empty()) right[nr++] = {rr, r.tri};
     }
   }
+  return {nl, nr};
 }
 
 }  // namespace kdt::detail

@@ -1,10 +1,12 @@
 // The SAH build. Nodes with more than Config::binnedAbove triangles choose their plane by min-max
 // binning (Shevtsov, Soupikov & Kapustin 2007; binned_sah.cpp) over an unsorted list of clipped
 // triangle bounds. Below that, the O(N log N) build of Wald & Havran (sweep_build.cpp) takes over.
-// Subtrees at the top are built by parallel threads, each into its own arrays, and appended in
-// depth-first order, so that the node array is the same for any thread count.
+// Subtrees at the top are built as jobs of a pool of threads (task_pool.h), each into its own
+// arrays, and appended in depth-first order, so that the node array is the same for any thread
+// count.
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <stdexcept>
 #include <thread>
 
@@ -18,39 +20,97 @@ namespace {
 
 /// The traversal stack holds 64 entries; one is pushed per level at most.
 constexpr int kDepthCap = 60;
+/// The stack of refs a build reserves, per ref at its root: the root's refs, the room pushed for
+/// the right child of each node on the path (about half of the node's), and the straddlers'
+/// copies (about a quarter more on the 1M bunnies) fit in 3 with room to spare.
+constexpr std::size_t kRoomPerRef = 3;
 
-void buildBinned(const BuildContext& ctx, std::vector<Ref>& refs, const Aabb& box, int depth,
-                 int threads, Subtree& out) {
+/// One thread's refs of the binned nodes on the current path, as a stack: a split writes its left
+/// child's refs over its own and pushes its right child's, so the binned levels allocate nothing
+/// per node (fresh memory per node cost page faults and copies as the vectors grew).
+class RefStack {
+ public:
+  /// Room for `capacity` refs, taken from the allocator without being written, so that the pages
+  /// that the build never reaches are never touched.
+  RefStack(std::size_t capacity, MemoryTracker& memory)
+      : refs_(std::allocator<Ref>().allocate(capacity)), capacity_(capacity), memory_(memory) {}
+  ~RefStack() {
+    std::allocator<Ref>().deallocate(refs_, capacity_);
+    memory_.remove(reached_ * sizeof(Ref));
+  }
+  RefStack(const RefStack&) = delete;
+  RefStack& operator=(const RefStack&) = delete;
+
+  /// Pushes room for `n` refs; returns its offset. Offsets stay valid when the stack grows.
+  std::size_t push(std::size_t n) {
+    const std::size_t at = top;
+    top += n;
+    if (top > capacity_) {
+      const std::size_t capacity = std::max(top, 2 * capacity_);
+      Ref* moved = std::allocator<Ref>().allocate(capacity);
+      std::copy_n(refs_, at, moved);
+      std::allocator<Ref>().deallocate(refs_, capacity_);
+      refs_ = moved;
+      capacity_ = capacity;
+    }
+    // The working set is what the stack has reached, not what it has reserved.
+    if (top > reached_) {
+      memory_.add((top - reached_) * sizeof(Ref));
+      reached_ = top;
+    }
+    return at;
+  }
+  Ref* at(std::size_t offset) { return refs_ + offset; }
+
+  std::size_t top = 0;
+
+ private:
+  Ref* refs_;
+  std::size_t capacity_;
+  std::size_t reached_ = 0;
+  MemoryTracker& memory_;
+};
+
+/// Builds the subtree of the `n` refs at `begin` in `stack`, whose box is `box`.
+void buildBinned(const BuildContext& ctx, RefStack& stack, std::size_t begin, std::size_t n,
+                 const Aabb& box, int depth, Subtree& out) {
   SplitChoice s;
-  if (refs.size() > ctx.config.binnedAbove && depth < ctx.maxDepth)
-    s = findBinnedSplit(refs, box, ctx.config);
+  if (n > ctx.config.binnedAbove && depth < ctx.maxDepth)
+    s = findBinnedSplit(stack.at(begin), n, box, ctx.config);
   // Where binning sees no gain, the exact sweep decides, down to whether to split at all.
-  if (!s.found || s.cost > double(ctx.config.intersectionCost) * double(refs.size())) {
-    sweepBuild(ctx, refs.data(), refs.size(), box, depth, threads, out);
-    ctx.memory.remove(refs.capacity() * sizeof(Ref));
-    std::vector<Ref>().swap(refs);
+  if (!s.found || s.cost > double(ctx.config.intersectionCost) * double(n)) {
+    sweepBuild(ctx, stack.at(begin), n, box, depth, out);
     return;
   }
   Aabb leftBox = box, rightBox = box;
   leftBox.hi[s.axis] = s.pos;
   rightBox.lo[s.axis] = s.pos;
-  std::vector<Ref> left, right;
-  partitionRefs(refs, ctx.tris, s, leftBox, rightBox, left, right);
-  ctx.memory.add((left.capacity() + right.capacity()) * sizeof(Ref));
-  ctx.memory.remove(refs.capacity() * sizeof(Ref));
-  const std::size_t count = refs.size();
-  std::vector<Ref>().swap(refs);
+  const std::size_t mark = stack.top;
+  const std::size_t rightBegin = stack.push(n);
+  const auto [nl, nr] =
+      partitionRefs(stack.at(begin), n, ctx.tris, s, leftBox, rightBox, stack.at(rightBegin));
+  stack.top = rightBegin + nr;
 
-  const bool parallel = threads > 1 && count >= kParallelMinTriangles;
-  const int leftThreads = parallel ? threads - threads / 2 : threads;
-  const int rightThreads = parallel ? threads / 2 : threads;
+  TaskPool* pool = ctx.forkFor(n);
   const std::size_t self = out.nodes.size();
   out.nodes.push_back(0);
-  const std::uint32_t above = forkChildren(
-      parallel, out,
-      [&](Subtree& o) { buildBinned(ctx, left, leftBox, depth + 1, leftThreads, o); },
-      [&](Subtree& o) { buildBinned(ctx, right, rightBox, depth + 1, rightThreads, o); });
+  std::uint32_t above;
+  if (pool == nullptr) {
+    above = forkChildren(
+        nullptr, out,
+        [&](Subtree& o) { buildBinned(ctx, stack, begin, nl, leftBox, depth + 1, o); },
+        [&](Subtree& o) { buildBinned(ctx, stack, rightBegin, nr, rightBox, depth + 1, o); });
+  } else {
+    // The upper child's refs are copied to a stack of its own before the job is queued.
+    RefStack own(kRoomPerRef * nr, ctx.memory);
+    std::copy_n(stack.at(rightBegin), nr, own.at(own.push(nr)));
+    stack.top = rightBegin;
+    above = forkChildren(
+        pool, out, [&](Subtree& o) { buildBinned(ctx, stack, begin, nl, leftBox, depth + 1, o); },
+        [&](Subtree& o) { buildBinned(ctx, own, 0, nr, rightBox, depth + 1, o); });
+  }
   out.nodes[self] = makeInterior(s.axis, s.pos, above);
+  stack.top = mark;
 }
 
 }  // namespace
@@ -69,16 +129,26 @@ BuildOutput buildSah(const std::vector<Triangle>& triangles, const std::vector<b
                           ? config.threads
                           : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
   MemoryTracker memory;
-  std::vector<Ref> root;
-  for (std::uint32_t i = 0; i < triangles.size(); ++i)
-    if (usable[i]) root.push_back({triangles[i].bounds(), i});
+  std::size_t n = 0;
+  for (std::size_t i = 0; i < triangles.size(); ++i) n += usable[i];
   BuildOutput out;
-  if (root.empty()) return out;
-  memory.add(root.capacity() * sizeof(Ref));
+  if (n == 0) return out;
+  RefStack stack(kRoomPerRef * n, memory);
+  Ref* root = stack.at(stack.push(n));
+  for (std::uint32_t i = 0, j = 0; i < triangles.size(); ++i)
+    if (usable[i]) root[j++] = {triangles[i].bounds(), i};
 
   Subtree tree;
-  const BuildContext ctx{triangles, config, depthLimit(config, root.size()), memory};
-  buildBinned(ctx, root, bounds, 0, threads, tree);
+  // Room for about what the 1M bunnies need (1.44 nodes and 2.47 entries per triangle): growing
+  // the arrays by doubling cost copies and page faults of up to twice their size.
+  tree.nodes.reserve(n + n / 2);
+  tree.indices.reserve(2 * n + n / 2);
+  std::unique_ptr<TaskPool> pool;
+  if (threads > 1) pool = std::make_unique<TaskPool>(threads);
+  const std::size_t forkMin = std::max(kParallelMinTriangles, n / (kJobsPerThread * threads));
+  const BuildContext ctx{triangles,  config, depthLimit(config, n), memory, threads,
+                         pool.get(), forkMin};
+  buildBinned(ctx, stack, 0, n, bounds, 0, tree);
   out.nodes = std::move(tree.nodes);
   out.indices = std::move(tree.indices);
   out.peakBytes = memory.peak() + out.nodes.capacity() * sizeof(std::uint64_t) +

@@ -17,10 +17,15 @@ SplitChoice findBestSplit(const EventSpan (&events)[3], const Aabb& box, std::si
     std::size_t nl = 0, nr = n;
     for (std::size_t i = 0; i < size;) {
       const std::uint32_t p = list[i].posKey();
-      // Counts of the end, planar and start events at p (they are sorted by type within p).
-      std::size_t count[3] = {0, 0, 0};
-      for (; i < size && list[i].posKey() == p; ++i) ++count[(list[i].key >> 30) & 3u];
-      const std::size_t ends = count[0], planars = count[1], starts = count[2];
+      // Counts of the end, planar and start events at p (sorted by type within p), in registers:
+      // increments of an array indexed by the type waited on each other through memory.
+      std::size_t ends = 0, planars = 0, starts = 0;
+      for (; i < size && list[i].posKey() == p; ++i) {
+        const std::uint32_t type = (list[i].key >> 30) & 3u;
+        ends += type == 0;
+        planars += type == 1;
+        starts += type == 2;
+      }
       nr -= planars + ends;
       if (p > lo && p < hi) {
         // The triangles in the plane are costed on each side and put on the cheaper (W&H §4.1).
@@ -29,7 +34,14 @@ SplitChoice findBestSplit(const EventSpan (&events)[3], const Aabb& box, std::si
         const double right = planars ? cost(pos, nl, nr + planars) : left;
         const bool planarLeft = left <= right;
         const double c = planarLeft ? left : right;
-        if (!best.found || c < best.cost) best = {true, axis, pos, planarLeft, c};
+        if (!best.found || c < best.cost)
+          best = {true,
+                  axis,
+                  pos,
+                  planarLeft,
+                  c,
+                  planarLeft ? nl + planars : nl,
+                  planarLeft ? nr : nr + planars};
       }
       nl += starts + planars;
     }

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 
 #include "events.h"
 #include "kdtree/kdtree.h"
@@ -15,6 +16,9 @@ struct SplitChoice {
   float pos = 0.0f;
   bool planarLeft = true;  ///< which side the triangles lying in the plane go to
   double cost = 0.0;       ///< expected cost, in the Config's units, of splitting here
+  /// The triangle counts the cost was computed with (the exact sweep's are exact: N_L = 0 means
+  /// every triangle is right of the plane, and no triangle straddles it).
+  std::size_t nl = 0, nr = 0;
 };
 
 /// Wald & Havran eq. 3, C = λ·(K_T + K_I·(P_L·N_L + P_R·N_R)), for planes on one axis of a box,
@@ -42,7 +46,10 @@ class AxisCost {
   double operator()(float p, std::size_t nl, std::size_t nr) const {
     const double xl = double(p) - lo_, xr = hi_ - double(p);
     const double pl = cap_ + side_ * xl, pr = cap_ + side_ * xr;
-    const double c = kt_ + ki_ * (pl * double(nl) + pr * double(nr));
+    // Through a signed integer: one instruction, where an unsigned 64-bit one takes a branch.
+    const double dl = double(static_cast<std::int64_t>(nl)),
+                 dr = double(static_cast<std::int64_t>(nr));
+    const double c = kt_ + ki_ * (pl * dl + pr * dr);
     if (nl != 0 && nr != 0) return c;
     const double emptyFraction = (nl == 0 ? xl : xr) * invExtent_;
     return c * (1.0 - bonus_ * emptyFraction);

@@ -1,24 +1,27 @@
-// What the two phases of the build (binned_build: binned upper levels; sweep_build: the exact
-// sweep below) share: the output of a subtree, and the fork that builds a node's children on two
-// threads, each into its own arrays, appended in depth-first order so that the node array is the
-// same for any thread count.
+// What the two phases of the build (build_sah: binned upper levels; sweep_build: the exact sweep
+// below) share: the output of a subtree, and the fork that builds a node's upper child as a job of
+// the build's threads, into its own arrays, appended in depth-first order so that the node array
+// is the same for any thread count.
 #pragma once
 
 #include <cstddef>
 #include <cstdint>
 #include <exception>
 #include <stdexcept>
-#include <thread>
 #include <vector>
 
 #include "kdtree/kdtree.h"
 #include "memory_tracker.h"
 #include "node.h"
+#include "task_pool.h"
 
 namespace kdt::detail {
 
-/// Below this many triangles a subtree is not worth a thread of its own.
+/// Below this many triangles a subtree is not worth a job of its own.
 inline constexpr std::size_t kParallelMinTriangles = 4096;
+/// Jobs per thread the build aims for: enough that the threads finish together, few enough that
+/// copying each job's input and appending its output costs little.
+inline constexpr std::size_t kJobsPerThread = 16;
 
 struct Subtree {
   std::vector<std::uint64_t> nodes;
@@ -30,6 +33,12 @@ struct BuildContext {
   const Config& config;
   int maxDepth;
   MemoryTracker& memory;
+  int threads;
+  TaskPool* pool;       ///< null for one thread
+  std::size_t forkMin;  ///< a node of at least this many triangles builds its upper child as a job
+
+  /// The pool, where a node of `count` triangles should build its upper child as a job.
+  TaskPool* forkFor(std::size_t count) const { return count >= forkMin ? pool : nullptr; }
 };
 
 /// Appends a subtree built on its own, moving its links and offsets behind what `out` holds.
@@ -40,12 +49,12 @@ inline void append(Subtree& out, const Subtree& part) {
   out.indices.insert(out.indices.end(), part.indices.begin(), part.indices.end());
 }
 
-/// Builds the children of a node, `buildRight` on a thread of its own into its own arrays when
-/// `parallel`; each is called with its output and returns nothing. Returns the index of the upper
-/// child's node.
+/// Builds the children of a node, `buildRight` as a job of `pool` into its own arrays where `pool`
+/// is not null; each is called with its output and returns nothing. Returns the index of the
+/// upper child's node.
 template <typename Left, typename Right>
-std::uint32_t forkChildren(bool parallel, Subtree& out, Left buildLeft, Right buildRight) {
-  if (!parallel) {
+std::uint32_t forkChildren(TaskPool* pool, Subtree& out, Left buildLeft, Right buildRight) {
+  if (pool == nullptr) {
     buildLeft(out);
     const auto above = static_cast<std::uint32_t>(out.nodes.size());
     buildRight(out);
@@ -53,22 +62,17 @@ std::uint32_t forkChildren(bool parallel, Subtree& out, Left buildLeft, Right bu
     return above;
   }
   Subtree rightTree;
-  std::exception_ptr failure;
-  std::thread worker([&] {
-    try {
-      buildRight(rightTree);
-    } catch (...) {
-      failure = std::current_exception();
-    }
-  });
+  TaskPool::Job job;
+  job.run = [&] { buildRight(rightTree); };
+  pool->submit(job);
   try {
     buildLeft(out);
   } catch (...) {
-    worker.join();
+    pool->waitFor(job);
     throw;
   }
-  worker.join();
-  if (failure) std::rethrow_exception(failure);
+  pool->waitFor(job);
+  if (job.failure) std::rethrow_exception(job.failure);
   const auto above = static_cast<std::uint32_t>(out.nodes.size());
   append(out, rightTree);
   if (out.nodes.size() > kMaxPayload) throw std::length_error("kd-tree: too many nodes");

@@ -69,13 +69,18 @@ class SweepBuilder {
  public:
   SweepBuilder(const BuildContext& ctx, const LocalTriangles& local) : ctx_(ctx), local_(local) {}
 
-  void build(Arena& arena, const SweepNode& node, int depth, int threads, Subtree& out) const;
+  void build(Arena& arena, const SweepNode& node, int depth, Subtree& out) const;
 
  private:
   void leaf(const Arena& arena, const SweepNode& node, Subtree& out) const;
-  void split(Arena& arena, const SweepNode& node, const SplitChoice& s, SweepNode& left,
-             SweepNode& right) const;
+  void split(Arena& arena, const SweepNode& node, const SplitChoice& s,
+             SweepNode (&child)[2]) const;
+  void classify(Arena& arena, const SweepNode& node, const SplitChoice& s, SweepNode& left,
+                SweepNode& right) const;
   void clipStraddlers(Arena& arena, SweepNode (&child)[2]) const;
+  void distribute(Arena& arena, const SweepNode& node, SweepNode (&child)[2]) const;
+  void cutEmpty(Arena& arena, const SweepNode& node, const SplitChoice& s, int depth,
+                Subtree& out) const;
 
   const BuildContext& ctx_;
   const LocalTriangles& local_;
@@ -93,15 +98,15 @@ void SweepBuilder::leaf(const Arena& arena, const SweepNode& node, Subtree& out)
 
 /// Classifies the node's triangles against the plane (Wald & Havran, Algorithm 5: a triangle whose
 /// end is at or below p is left only, one whose start is at or above p right only, one in the plane
-/// goes to the side the sweep chose, the rest straddle) and copies the one-sided events, in order,
-/// to the children's lists, which are pushed onto the arena.
-void SweepBuilder::split(Arena& arena, const SweepNode& node, const SplitChoice& s, SweepNode& left,
-                         SweepNode& right) const {
+/// goes to the side the sweep chose, the rest straddle), counts the one-sided ones and lists the
+/// straddlers.
+void SweepBuilder::classify(Arena& arena, const SweepNode& node, const SplitChoice& s,
+                            SweepNode& left, SweepNode& right) const {
   std::uint8_t* flags = arena.flags.data();
   const std::uint32_t p = orderedBits(s.pos);
   const Event* onAxis = arena.events.data() + node.begin[s.axis];
-  const std::size_t onAxisSize = node.size[s.axis];
-  for (std::size_t i = 0; i < onAxisSize; ++i) {
+  const std::size_t size = node.size[s.axis];
+  for (std::size_t i = 0; i < size; ++i) {
     const Event e = onAxis[i];
     std::uint8_t& f = flags[e.tri()];
     switch (e.type()) {
@@ -117,7 +122,7 @@ void SweepBuilder::split(Arena& arena, const SweepNode& node, const SplitChoice&
     }
   }
   arena.straddlers.clear();
-  for (std::size_t i = 0; i < onAxisSize; ++i) {
+  for (std::size_t i = 0; i < size; ++i) {
     const Event e = onAxis[i];
     if (e.type() == EventType::End) continue;
     const std::uint8_t f = flags[e.tri()];
@@ -125,46 +130,15 @@ void SweepBuilder::split(Arena& arena, const SweepNode& node, const SplitChoice&
     right.count += f == kRight;
     if (f == kBoth) arena.straddlers.push_back(e.tri());
   }
-  // Room for every event on either side and for the straddlers' clipped events (at most two per
-  // straddler and side): cheaper than a counting pass.
-  for (int a = 0; a < 3; ++a) {
-    left.begin[a] = arena.push(node.size[a] + 2 * arena.straddlers.size());
-    right.begin[a] = arena.push(node.size[a] + 2 * arena.straddlers.size());
-  }
-  Event* events = arena.events.data();
-  for (int a = 0; a < 3; ++a) {
-    const Event* src = events + node.begin[a];
-    Event* l = events + left.begin[a];
-    Event* r = events + right.begin[a];
-    std::size_t nl = 0, nr = 0;
-    for (std::size_t i = 0; i < node.size[a]; ++i) {
-      const Event e = src[i];
-      const std::uint8_t f = flags[e.tri()];
-      l[nl] = e;
-      r[nr] = e;
-      nl += f == kLeft;
-      nr += f == kRight;
-    }
-    left.size[a] = nl;
-    right.size[a] = nr;
-  }
-  // The pushes may have moved the stack.
-  const Event* moved = events + node.begin[s.axis];
-  for (std::size_t i = 0; i < onAxisSize; ++i) flags[moved[i].tri()] = kBoth;
-  left.box = node.box;
-  right.box = node.box;
-  left.box.hi[s.axis] = s.pos;
-  right.box.lo[s.axis] = s.pos;
 }
 
 /// Perfect splits: each straddling triangle's events in a child come from its clipped bounds.
-/// These few events are sorted on their own and merged into the child's sorted lists.
+/// These few events are sorted on their own, each list ending in a sentinel above every event.
 void SweepBuilder::clipStraddlers(Arena& arena, SweepNode (&child)[2]) const {
-  for (auto& perChild : arena.fresh)
-    for (EventList& f : perChild) f.clear();
   Event buffer[2];
-  for (std::uint32_t t : arena.straddlers)
-    for (int c = 0; c < 2; ++c) {
+  for (int c = 0; c < 2; ++c) {
+    for (EventList& f : arena.fresh[c]) f.clear();
+    for (std::uint32_t t : arena.straddlers) {
       const Aabb b = clipTriangleBounds(local_.tris[t], child[c].box);
       if (b.empty()) continue;
       ++child[c].count;
@@ -172,26 +146,62 @@ void SweepBuilder::clipStraddlers(Arena& arena, SweepNode (&child)[2]) const {
         arena.fresh[c][a].insert(arena.fresh[c][a].end(), buffer,
                                  buffer + writeEvents(buffer, t, b, a));
     }
-  for (int c = 0; c < 2; ++c)
-    for (int a = 0; a < 3; ++a) {
-      EventList& fresh = arena.fresh[c][a];
-      if (fresh.empty()) continue;
-      std::sort(fresh.begin(), fresh.end());
-      // Merged from the back within the room pushed for the list.
-      Event* list = arena.events.data() + child[c].begin[a];
-      std::size_t i = child[c].size[a], j = fresh.size(), w = i + j;
-      child[c].size[a] = w;
-      while (j > 0) {
-        if (i > 0 && fresh[j - 1] < list[i - 1])
-          list[--w] = list[--i];
-        else
-          list[--w] = fresh[--j];
-      }
+    for (EventList& f : arena.fresh[c]) {
+      std::sort(f.begin(), f.end());
+      f.push_back(Event{});
+      f.back().key = ~std::uint64_t{0};  // no event's: its position bits would be a NaN's
     }
+  }
 }
 
-void SweepBuilder::build(Arena& arena, const SweepNode& node, int depth, int threads,
-                         Subtree& out) const {
+/// Copies the one-sided events, in order, to the children's lists (pushed onto the arena), and
+/// merges the straddlers' sorted events in as it goes: one pass per axis and no merge pass.
+void SweepBuilder::distribute(Arena& arena, const SweepNode& node, SweepNode (&child)[2]) const {
+  const std::size_t room = 2 * arena.straddlers.size();
+  for (int a = 0; a < 3; ++a)
+    for (SweepNode& c : child) c.begin[a] = arena.push(node.size[a] + room);
+  const std::uint8_t* flags = arena.flags.data();
+  Event* events = arena.events.data();
+  for (int a = 0; a < 3; ++a) {
+    const Event* src = events + node.begin[a];
+    Event* l = events + child[0].begin[a];
+    Event* r = events + child[1].begin[a];
+    const Event* fl = arena.fresh[0][a].data();
+    const Event* fr = arena.fresh[1][a].data();
+    std::size_t nl = 0, nr = 0;
+    for (std::size_t i = 0; i < node.size[a]; ++i) {
+      const Event e = src[i];
+      // Rarely taken: the next clipped event of a child comes before this one.
+      while (fl->key < e.key) l[nl++] = *fl++;
+      while (fr->key < e.key) r[nr++] = *fr++;
+      const std::uint8_t f = flags[e.tri()];
+      l[nl] = e;
+      r[nr] = e;
+      nl += f == kLeft;
+      nr += f == kRight;
+    }
+    for (; fl->key != ~std::uint64_t{0}; ++fl) l[nl++] = *fl;
+    for (; fr->key != ~std::uint64_t{0}; ++fr) r[nr++] = *fr;
+    child[0].size[a] = nl;
+    child[1].size[a] = nr;
+  }
+}
+
+void SweepBuilder::split(Arena& arena, const SweepNode& node, const SplitChoice& s,
+                         SweepNode (&child)[2]) const {
+  classify(arena, node, s, child[0], child[1]);
+  child[0].box = node.box;
+  child[1].box = node.box;
+  child[0].box.hi[s.axis] = s.pos;
+  child[1].box.lo[s.axis] = s.pos;
+  clipStraddlers(arena, child);
+  distribute(arena, node, child);
+  // The flags are all kBoth again for the next split on this thread.
+  const Event* onAxis = arena.events.data() + node.begin[s.axis];
+  for (std::size_t i = 0; i < node.size[s.axis]; ++i) arena.flags[onAxis[i].tri()] = kBoth;
+}
+
+void SweepBuilder::build(Arena& arena, const SweepNode& node, int depth, Subtree& out) const {
   SplitChoice s;
   if (node.count > 0 && depth < ctx_.maxDepth) {
     const Event* events = arena.events.data();
@@ -205,20 +215,23 @@ void SweepBuilder::build(Arena& arena, const SweepNode& node, int depth, int thr
     leaf(arena, node, out);
     return;
   }
+  if (s.nl == 0 || s.nr == 0) {
+    cutEmpty(arena, node, s, depth, out);
+    return;
+  }
   const std::size_t mark = arena.top;
   SweepNode child[2];
-  split(arena, node, s, child[0], child[1]);
-  clipStraddlers(arena, child);
-  const bool parallel = threads > 1 && node.count >= kParallelMinTriangles;
+  split(arena, node, s, child);
+  TaskPool* pool = ctx_.forkFor(node.count);
   const std::size_t self = out.nodes.size();
   out.nodes.push_back(0);
   std::uint32_t above;
-  if (!parallel) {
+  if (pool == nullptr) {
     above = forkChildren(
-        false, out, [&](Subtree& o) { build(arena, child[0], depth + 1, threads, o); },
-        [&](Subtree& o) { build(arena, child[1], depth + 1, threads, o); });
+        nullptr, out, [&](Subtree& o) { build(arena, child[0], depth + 1, o); },
+        [&](Subtree& o) { build(arena, child[1], depth + 1, o); });
   } else {
-    // The upper child's lists are copied to an arena of its own before the threads start.
+    // The upper child's lists are copied to an arena of its own before the job is queued.
     Arena own(arena.flags.size(), ctx_.memory);
     SweepNode moved = child[1];
     for (int a = 0; a < 3; ++a) {
@@ -227,11 +240,36 @@ void SweepBuilder::build(Arena& arena, const SweepNode& node, int depth, int thr
                   own.events.data() + moved.begin[a]);
     }
     above = forkChildren(
-        true, out, [&](Subtree& o) { build(arena, child[0], depth + 1, threads - threads / 2, o); },
-        [&](Subtree& o) { build(own, moved, depth + 1, threads / 2, o); });
+        pool, out, [&](Subtree& o) { build(arena, child[0], depth + 1, o); },
+        [&](Subtree& o) { build(own, moved, depth + 1, o); });
   }
   out.nodes[self] = makeInterior(s.axis, s.pos, above);
   arena.top = mark;
+}
+
+/// A plane with every triangle on one side (W&H's empty-space cut: about 40% of the splits on the
+/// 1M bunnies): the other child is an empty leaf, and this one has the node's lists as they are,
+/// so nothing is classified, copied or clipped.
+void SweepBuilder::cutEmpty(Arena& arena, const SweepNode& node, const SplitChoice& s, int depth,
+                            Subtree& out) const {
+  SweepNode full = node;
+  (s.nl == 0 ? full.box.lo : full.box.hi)[s.axis] = s.pos;
+  const std::size_t self = out.nodes.size();
+  out.nodes.push_back(0);
+  const auto emptyLeaf = [&] {
+    out.nodes.push_back(makeLeaf(0, static_cast<std::uint32_t>(out.indices.size())));
+  };
+  if (s.nl == 0) emptyLeaf();
+  const auto above = static_cast<std::uint32_t>(s.nl == 0 ? out.nodes.size() : self + 1);
+  build(arena, full, depth + 1, out);
+  if (s.nl != 0) {
+    const auto emptyAbove = static_cast<std::uint32_t>(out.nodes.size());
+    emptyLeaf();
+    out.nodes[self] = makeInterior(s.axis, s.pos, emptyAbove);
+  } else {
+    out.nodes[self] = makeInterior(s.axis, s.pos, above);
+  }
+  if (out.nodes.size() > kMaxPayload) throw std::length_error("kd-tree: too many nodes");
 }
 
 /// Sorts in `threads` chunks at once and merges them: at a large sweep root this sort is the one
@@ -253,7 +291,7 @@ void parallelSort(Event* list, std::size_t n, int threads) {
 }  // namespace
 
 void sweepBuild(const BuildContext& ctx, const Ref* refs, std::size_t n, const Aabb& box, int depth,
-                int threads, Subtree& out) {
+                Subtree& out) {
   LocalTriangles local;
   local.id.resize(n);
   local.tris.resize(n);
@@ -274,9 +312,9 @@ void sweepBuild(const BuildContext& ctx, const Ref* refs, std::size_t n, const A
       for (std::size_t i = 0; i < n; ++i)
         root.size[a] +=
             writeEvents(list + root.size[a], static_cast<std::uint32_t>(i), refs[i].box, a);
-      parallelSort(list, root.size[a], threads);
+      parallelSort(list, root.size[a], ctx.pool ? ctx.threads : 1);
     }
-    SweepBuilder(ctx, local).build(arena, root, depth, threads, out);
+    SweepBuilder(ctx, local).build(arena, root, depth, out);
   }
   ctx.memory.remove(localBytes);
 }

@@ -13,8 +13,8 @@
 namespace kdt::detail {
 
 /// Builds the subtree of a node of `n` triangles, `refs` (in increasing triangle order, as the
-/// binned levels keep them), into `out`, on up to `threads` threads.
+/// binned levels keep them), into `out`, with the threads of ctx.pool.
 void sweepBuild(const BuildContext& ctx, const Ref* refs, std::size_t n, const Aabb& box, int depth,
-                int threads, Subtree& out);
+                Subtree& out);
 
 }  // namespace kdt::detail
