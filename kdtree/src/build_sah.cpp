@@ -12,6 +12,7 @@
 
 #include "binned_sah.h"
 #include "build.h"
+#include "scratch_stack.h"
 #include "subtree.h"
 #include "sweep_build.h"
 
@@ -25,51 +26,10 @@ constexpr int kDepthCap = 60;
 /// copies (about a quarter more on the 1M bunnies) fit in 3 with room to spare.
 constexpr std::size_t kRoomPerRef = 3;
 
-/// One thread's refs of the binned nodes on the current path, as a stack: a split writes its left
-/// child's refs over its own and pushes its right child's, so the binned levels allocate nothing
-/// per node (fresh memory per node cost page faults and copies as the vectors grew).
-class RefStack {
- public:
-  /// Room for `capacity` refs, taken from the allocator without being written, so that the pages
-  /// that the build never reaches are never touched.
-  RefStack(std::size_t capacity, MemoryTracker& memory)
-      : refs_(std::allocator<Ref>().allocate(capacity)), capacity_(capacity), memory_(memory) {}
-  ~RefStack() {
-    std::allocator<Ref>().deallocate(refs_, capacity_);
-    memory_.remove(reached_ * sizeof(Ref));
-  }
-  RefStack(const RefStack&) = delete;
-  RefStack& operator=(const RefStack&) = delete;
-
-  /// Pushes room for `n` refs; returns its offset. Offsets stay valid when the stack grows.
-  std::size_t push(std::size_t n) {
-    const std::size_t at = top;
-    top += n;
-    if (top > capacity_) {
-      const std::size_t capacity = std::max(top, 2 * capacity_);
-      Ref* moved = std::allocator<Ref>().allocate(capacity);
-      std::copy_n(refs_, at, moved);
-      std::allocator<Ref>().deallocate(refs_, capacity_);
-      refs_ = moved;
-      capacity_ = capacity;
-    }
-    // The working set is what the stack has reached, not what it has reserved.
-    if (top > reached_) {
-      memory_.add((top - reached_) * sizeof(Ref));
-      reached_ = top;
-    }
-    return at;
-  }
-  Ref* at(std::size_t offset) { return refs_ + offset; }
-
-  std::size_t top = 0;
-
- private:
-  Ref* refs_;
-  std::size_t capacity_;
-  std::size_t reached_ = 0;
-  MemoryTracker& memory_;
-};
+/// One job's refs of the binned nodes on the current path: a split writes its left child's refs
+/// over its own and pushes its right child's (fresh memory per node cost page faults and copies
+/// as the vectors grew).
+using RefStack = ScratchStack<Ref>;
 
 /// Builds the subtree of the `n` refs at `begin` in `stack`, whose box is `box`.
 void buildBinned(const BuildContext& ctx, RefStack& stack, std::size_t begin, std::size_t n,

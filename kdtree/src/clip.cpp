@@ -2,7 +2,8 @@
 #include "clip.h"
 
 #include <array>
-#include <cmath>
+#include <bit>
+#include <cstdint>
 #include <limits>
 #include <utility>
 
@@ -39,14 +40,22 @@ int clipPlane(const Polygon& in, int n, Polygon& out, int axis, double plane, do
   return m;
 }
 
+/// The next float above a finite `f`, by its bits (std::nextafter is a library call, and the clip
+/// rounds six bounds per triangle).
+float nextUp(float f) {
+  if (f == 0.0f) return std::numeric_limits<float>::denorm_min();
+  const auto u = std::bit_cast<std::uint32_t>(f);
+  return std::bit_cast<float>(f > 0.0f ? u + 1 : u - 1);
+}
+
 float roundDown(double d) {
   const float f = static_cast<float>(d);
-  return double(f) > d ? std::nextafter(f, -std::numeric_limits<float>::infinity()) : f;
+  return double(f) > d ? -nextUp(-f) : f;
 }
 
 float roundUp(double d) {
   const float f = static_cast<float>(d);
-  return double(f) < d ? std::nextafter(f, std::numeric_limits<float>::infinity()) : f;
+  return double(f) < d ? nextUp(f) : f;
 }
 
 }  // namespace
@@ -56,33 +65,43 @@ Aabb clipTriangleBounds(const Triangle& tri, const Aabb& box) {
   Polygon* cur = &buffers[0];
   Polygon* next = &buffers[1];
   const Vec3 vs[3] = {tri.v0, tri.v1, tri.v2};
+  // Plain arrays: Vec3's operator[] is a chain of selects.
+  float ownLo[3], ownHi[3];
+  const float boxLo[3] = {box.lo.x, box.lo.y, box.lo.z}, boxHi[3] = {box.hi.x, box.hi.y, box.hi.z};
   for (int i = 0; i < 3; ++i) (*cur)[i] = {{vs[i].x, vs[i].y, vs[i].z}};
-  const Aabb own = tri.bounds();
+  for (int k = 0; k < 3; ++k) {
+    const float a = float((*cur)[0].v[k]), b = float((*cur)[1].v[k]), c = float((*cur)[2].v[k]);
+    ownLo[k] = std::min(a, std::min(b, c));
+    ownHi[k] = std::max(a, std::max(b, c));
+  }
   int n = 3;
   // A plane that leaves all three vertices inside would keep the polygon as it is: only the planes
   // that cut the triangle's own bounds are clipped against (mostly one or two of the six).
   for (int axis = 0; axis < 3 && n > 0; ++axis) {
-    if (own.lo[axis] < box.lo[axis]) {
-      n = clipPlane(*cur, n, *next, axis, box.lo[axis], 1.0);
+    if (ownLo[axis] < boxLo[axis]) {
+      n = clipPlane(*cur, n, *next, axis, boxLo[axis], 1.0);
       std::swap(cur, next);
     }
-    if (n > 0 && own.hi[axis] > box.hi[axis]) {
-      n = clipPlane(*cur, n, *next, axis, box.hi[axis], -1.0);
+    if (n > 0 && ownHi[axis] > boxHi[axis]) {
+      n = clipPlane(*cur, n, *next, axis, boxHi[axis], -1.0);
       std::swap(cur, next);
     }
   }
   Aabb out;
   if (n == 0) return out;
   const Polygon& a = *cur;
+  float lo[3], hi[3];
   for (int k = 0; k < 3; ++k) {
-    double lo = a[0].v[k], hi = a[0].v[k];
+    double l = a[0].v[k], h = a[0].v[k];
     for (int i = 1; i < n; ++i) {
-      lo = std::min(lo, a[i].v[k]);
-      hi = std::max(hi, a[i].v[k]);
+      l = std::min(l, a[i].v[k]);
+      h = std::max(h, a[i].v[k]);
     }
-    out.lo[k] = std::max(roundDown(lo), box.lo[k]);
-    out.hi[k] = std::min(roundUp(hi), box.hi[k]);
+    lo[k] = std::max(roundDown(l), boxLo[k]);
+    hi[k] = std::min(roundUp(h), boxHi[k]);
   }
+  out.lo = {lo[0], lo[1], lo[2]};
+  out.hi = {hi[0], hi[1], hi[2]};
   return out;
 }
 

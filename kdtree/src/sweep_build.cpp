@@ -12,6 +12,7 @@
 #include "clip.h"
 #include "events.h"
 #include "sah_sweep.h"
+#include "scratch_stack.h"
 
 namespace kdt::detail {
 namespace {
@@ -32,31 +33,25 @@ struct SweepNode {
   std::size_t count = 0;  ///< triangles, i.e. start and planar events on any one axis
 };
 
-/// One thread's working memory: the stack of event lists, the classification flags (all kBoth
+/// The event lists pushed per triangle at a sweep root: its own (up to 6) and its children's, which
+/// shrink down the path; the stack grows where this is not enough.
+constexpr std::size_t kEventRoomPerTriangle = 24;
+
+/// One job's working memory: the stack of event lists, the classification flags (all kBoth
 /// between splits) and the scratch lists of a split.
 class Arena {
  public:
-  Arena(std::size_t triangles, MemoryTracker& memory) : flags(triangles, kBoth), memory_(memory) {
+  Arena(std::size_t triangles, std::size_t events, MemoryTracker& memory)
+      : events(events, memory), flags(triangles, kBoth), memory_(memory) {
     memory_.add(flags.size());
   }
-  ~Arena() { memory_.remove(flags.size() + events.capacity() * sizeof(Event)); }
+  ~Arena() { memory_.remove(flags.size()); }
   Arena(const Arena&) = delete;
   Arena& operator=(const Arena&) = delete;
 
-  /// Pushes room for `n` events; returns its offset. Offsets stay valid when the stack grows.
-  std::size_t push(std::size_t n) {
-    const std::size_t at = top;
-    top += n;
-    if (top > events.size()) {
-      const std::size_t before = events.capacity();
-      events.resize(std::max(top, 2 * events.size()));
-      memory_.add((events.capacity() - before) * sizeof(Event));
-    }
-    return at;
-  }
+  std::size_t push(std::size_t n) { return events.push(n); }
 
-  EventList events;
-  std::size_t top = 0;
+  ScratchStack<Event> events;
   std::vector<std::uint8_t> flags;
   std::vector<std::uint32_t> straddlers;
   EventList fresh[2][3];  ///< the clipped straddlers' events, per child and axis
@@ -91,7 +86,7 @@ void SweepBuilder::leaf(const Arena& arena, const SweepNode& node, Subtree& out)
     throw std::length_error("kd-tree: too many triangle references");
   out.nodes.push_back(makeLeaf(static_cast<std::uint32_t>(node.count),
                                static_cast<std::uint32_t>(out.indices.size())));
-  const Event* list = arena.events.data() + node.begin[0];
+  const Event* list = arena.events.at(0) + node.begin[0];
   for (std::size_t i = 0; i < node.size[0]; ++i)
     if (list[i].type() != EventType::End) out.indices.push_back(local_.id[list[i].tri()]);
 }
@@ -104,7 +99,7 @@ void SweepBuilder::classify(Arena& arena, const SweepNode& node, const SplitChoi
                             SweepNode& left, SweepNode& right) const {
   std::uint8_t* flags = arena.flags.data();
   const std::uint32_t p = orderedBits(s.pos);
-  const Event* onAxis = arena.events.data() + node.begin[s.axis];
+  const Event* onAxis = arena.events.at(0) + node.begin[s.axis];
   const std::size_t size = node.size[s.axis];
   for (std::size_t i = 0; i < size; ++i) {
     const Event e = onAxis[i];
@@ -142,9 +137,12 @@ void SweepBuilder::clipStraddlers(Arena& arena, SweepNode (&child)[2]) const {
       const Aabb b = clipTriangleBounds(local_.tris[t], child[c].box);
       if (b.empty()) continue;
       ++child[c].count;
-      for (int a = 0; a < 3; ++a)
-        arena.fresh[c][a].insert(arena.fresh[c][a].end(), buffer,
-                                 buffer + writeEvents(buffer, t, b, a));
+      // push_back, not a range insert: that called memcpy for one or two events.
+      for (int a = 0; a < 3; ++a) {
+        const std::size_t k = writeEvents(buffer, t, b, a);
+        arena.fresh[c][a].push_back(buffer[0]);
+        if (k == 2) arena.fresh[c][a].push_back(buffer[1]);
+      }
     }
     for (EventList& f : arena.fresh[c]) {
       std::sort(f.begin(), f.end());
@@ -161,7 +159,7 @@ void SweepBuilder::distribute(Arena& arena, const SweepNode& node, SweepNode (&c
   for (int a = 0; a < 3; ++a)
     for (SweepNode& c : child) c.begin[a] = arena.push(node.size[a] + room);
   const std::uint8_t* flags = arena.flags.data();
-  Event* events = arena.events.data();
+  Event* events = arena.events.at(0);
   for (int a = 0; a < 3; ++a) {
     const Event* src = events + node.begin[a];
     Event* l = events + child[0].begin[a];
@@ -197,14 +195,14 @@ void SweepBuilder::split(Arena& arena, const SweepNode& node, const SplitChoice&
   clipStraddlers(arena, child);
   distribute(arena, node, child);
   // The flags are all kBoth again for the next split on this thread.
-  const Event* onAxis = arena.events.data() + node.begin[s.axis];
+  const Event* onAxis = arena.events.at(0) + node.begin[s.axis];
   for (std::size_t i = 0; i < node.size[s.axis]; ++i) arena.flags[onAxis[i].tri()] = kBoth;
 }
 
 void SweepBuilder::build(Arena& arena, const SweepNode& node, int depth, Subtree& out) const {
   SplitChoice s;
   if (node.count > 0 && depth < ctx_.maxDepth) {
-    const Event* events = arena.events.data();
+    const Event* events = arena.events.at(0);
     const EventSpan spans[3] = {{events + node.begin[0], node.size[0]},
                                 {events + node.begin[1], node.size[1]},
                                 {events + node.begin[2], node.size[2]}};
@@ -219,7 +217,7 @@ void SweepBuilder::build(Arena& arena, const SweepNode& node, int depth, Subtree
     cutEmpty(arena, node, s, depth, out);
     return;
   }
-  const std::size_t mark = arena.top;
+  const std::size_t mark = arena.events.top;
   SweepNode child[2];
   split(arena, node, s, child);
   TaskPool* pool = ctx_.forkFor(node.count);
@@ -232,19 +230,19 @@ void SweepBuilder::build(Arena& arena, const SweepNode& node, int depth, Subtree
         [&](Subtree& o) { build(arena, child[1], depth + 1, o); });
   } else {
     // The upper child's lists are copied to an arena of its own before the job is queued.
-    Arena own(arena.flags.size(), ctx_.memory);
+    Arena own(arena.flags.size(), kEventRoomPerTriangle * node.count, ctx_.memory);
     SweepNode moved = child[1];
     for (int a = 0; a < 3; ++a) {
       moved.begin[a] = own.push(child[1].size[a]);
-      std::copy_n(arena.events.data() + child[1].begin[a], child[1].size[a],
-                  own.events.data() + moved.begin[a]);
+      std::copy_n(arena.events.at(0) + child[1].begin[a], child[1].size[a],
+                  own.events.at(0) + moved.begin[a]);
     }
     above = forkChildren(
         pool, out, [&](Subtree& o) { build(arena, child[0], depth + 1, o); },
         [&](Subtree& o) { build(own, moved, depth + 1, o); });
   }
   out.nodes[self] = makeInterior(s.axis, s.pos, above);
-  arena.top = mark;
+  arena.events.top = mark;
 }
 
 /// A plane with every triangle on one side (W&H's empty-space cut: about 40% of the splits on the
@@ -302,13 +300,13 @@ void sweepBuild(const BuildContext& ctx, const Ref* refs, std::size_t n, const A
   const std::size_t localBytes = n * (sizeof(std::uint32_t) + sizeof(Triangle));
   ctx.memory.add(localBytes);
   {
-    Arena arena(n, ctx.memory);
+    Arena arena(n, kEventRoomPerTriangle * n, ctx.memory);
     SweepNode root;
     root.box = box;
     root.count = n;
     for (int a = 0; a < 3; ++a) {
       root.begin[a] = arena.push(2 * n);
-      Event* list = arena.events.data() + root.begin[a];
+      Event* list = arena.events.at(0) + root.begin[a];
       for (std::size_t i = 0; i < n; ++i)
         root.size[a] +=
             writeEvents(list + root.size[a], static_cast<std::uint32_t>(i), refs[i].box, a);
