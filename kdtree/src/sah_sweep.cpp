@@ -17,15 +17,17 @@ SplitChoice findBestSplit(const EventSpan (&events)[3], const Aabb& box, std::si
     std::size_t nl = 0, nr = n;
     for (std::size_t i = 0; i < size;) {
       const std::uint32_t p = list[i].posKey();
-      // Counts of the end, planar and start events at p (sorted by type within p), in registers:
-      // increments of an array indexed by the type waited on each other through memory.
-      std::size_t ends = 0, planars = 0, starts = 0;
-      for (; i < size && list[i].posKey() == p; ++i) {
-        const std::uint32_t type = (list[i].key >> 30) & 3u;
-        ends += type == 0;
-        planars += type == 1;
-        starts += type == 2;
-      }
+      // The counts of the end, planar and start events at p, 21 bits each of one register: an
+      // array indexed by the type made each increment wait on the last through memory.
+      constexpr unsigned kField = 21;
+      constexpr std::uint64_t kMask = (std::uint64_t{1} << kField) - 1;
+      std::uint64_t counts = 0;
+      do {
+        counts += std::uint64_t{1} << (((list[i].key >> 30) & 3u) * kField);
+        ++i;
+      } while (i < size && list[i].posKey() == p);
+      const std::size_t ends = counts & kMask, planars = (counts >> kField) & kMask,
+                        starts = counts >> (2 * kField);
       nr -= planars + ends;
       if (p > lo && p < hi) {
         // The triangles in the plane are costed on each side and put on the cheaper (W&H §4.1).
