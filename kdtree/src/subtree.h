@@ -20,8 +20,10 @@ namespace kdt::detail {
 /// Below this many triangles a subtree is not worth a job of its own.
 inline constexpr std::size_t kParallelMinTriangles = 4096;
 /// Jobs per thread the build aims for: enough that the threads finish together, few enough that
-/// copying each job's input and appending its output costs little.
-inline constexpr std::size_t kJobsPerThread = 16;
+/// copying each job's input and appending its output costs little. Nested jobs hold their input
+/// copies at once, so fewer jobs also lower the peak: on 1M triangles and 2 threads 16 jobs per
+/// thread peaked at 178–236 MB and 4 at 162–186 MB, at the same build time (docs/kdtree.md).
+inline constexpr std::size_t kJobsPerThread = 4;
 
 struct Subtree {
   std::vector<std::uint64_t> nodes;

@@ -18,10 +18,11 @@ struct Config {
   /// decision compares costs in the same units). Wald & Havran use K_T : K_I = 15 : 20, pbrt-v3
   /// 1 : 80; both give trees that keep splitting the cells around mesh vertices to the depth
   /// limit (8.6 nodes and 5.7 leaf references per triangle on 15 bunnies). Here a node visit is
-  /// mostly a cache miss; 3 : 1 traced as fast as those or faster on the bunny and the 1M grid
-  /// (bench/kdtree_bench.cpp, docs/kdtree.md) at 1.4 nodes and 2.5 references per triangle,
-  /// which keeps the tree within 64 bytes per triangle.
-  float traversalCost = 3.0f;
+  /// mostly a cache miss and a leaf's triangles are tested four at a time, so a triangle test is
+  /// the cheaper of the two: 5 : 1 traced random and shadow rays 0–15% faster than 3 : 1 on the
+  /// bunny and the 1M grid, primary rays within 5%, and built 18% faster in 52 instead of 57
+  /// bytes per triangle (docs/kdtree.md).
+  float traversalCost = 5.0f;
   float intersectionCost = 1.0f;
   /// Bonus for a split with an empty side (Wald & Havran's λ = 1 − emptyBonus, pbrt-v3's
   /// emptyBonus), scaled by the fraction of the node's extent the empty side takes, so that thin
