@@ -71,6 +71,36 @@ TEST(KdTree, AgreesOnSegmentsEndingOnSplitPlanes) {
   }
 }
 
+/// Rays aimed at the open edges of separate square tiles, each in an axis-aligned plane with empty
+/// space around it, where the tree's planes run through the tiles and along their edges. No other
+/// face shares an edge to catch a ray that slips past it (as on a closed mesh). Fails when the
+/// plane-distance widening is removed (kWiden = 0); a one-sided node narrowing its far child's
+/// interval by tp + e instead of tp − e is not caught by this or any other test (docs/kdtree.md).
+TEST(KdTree, AgreesOnRaysAimedAtOpenTileEdges) {
+  std::vector<Triangle> tris;
+  for (int i = 0; i < 6; ++i)
+    for (int j = 0; j < 6; ++j) {
+      const float x = 2.0f * i, y = 2.0f * j, z = float((i + 2 * j) % 5);
+      tris.push_back({{x, y, z}, {x + 1, y, z}, {x + 1, y + 1, z}});
+      tris.push_back({{x, y, z}, {x + 1, y + 1, z}, {x, y + 1, z}});
+    }
+  const KdTree tree(tris);
+  const Reference reference(tris);
+  std::mt19937 rng(38);
+  std::uniform_real_distribution<float> u(-1.0f, 12.0f), along(0.0f, 1.0f), height(-3.0f, 8.0f);
+  std::uniform_int_distribution<int> tile(0, 5), side(0, 1);
+  int failures = 0;
+  for (int i = 0; i < 40000; ++i) {
+    const int ti = tile(rng), tj = tile(rng);
+    Vec3 target{2.0f * ti, 2.0f * tj, float((ti + 2 * tj) % 5)};
+    const int edgeAxis = i % 2;  // the tile edge runs along the other of x and y
+    target[edgeAxis] += float(side(rng));
+    target[1 - edgeAxis] += along(rng);
+    const Vec3 org{u(rng), u(rng), height(rng)};
+    countFailures(tree, reference, {org, target - org}, 0.0f, kInf, failures);
+  }
+}
+
 /// Rays inside the plane of a flat scene and rays grazing the scene's box faces.
 TEST(KdTree, AgreesOnRaysInsideTheSceneOfCoplanarTriangles) {
   std::vector<Triangle> tris = randomSoup(200, {{0, 0, 0}, {1, 1, 1}}, 0.1f, 32);
