@@ -89,6 +89,7 @@ std::vector<std::pair<std::string, std::string>> KdTreeAccelerator::statistics()
           {"nodes", std::to_string(s.nodes)},
           {"leaves", std::to_string(s.leaves)},
           {"empty leaves", std::to_string(s.emptyLeaves)},
+          {"folded into parents", std::to_string(s.foldedEmptyLeaves)},
           {"max leaf depth", std::to_string(s.maxDepth)},
           {"mean leaf depth", fixed(s.meanLeafDepth, 2)},
           {"triangles per leaf", fixed(s.meanTrianglesPerLeaf, 2)},
