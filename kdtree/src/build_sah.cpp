@@ -47,8 +47,11 @@ void buildBinned(const BuildContext& ctx, RefStack& stack, std::size_t begin, st
   rightBox.lo[s.axis] = s.pos;
   const std::size_t mark = stack.top;
   const std::size_t rightBegin = stack.push(n);
-  const auto [nl, nr] =
+  // Plain variables, not a structured binding: Clang 14 (Debian 12's, used by the fuzz build)
+  // cannot capture bindings in the lambdas below.
+  const auto counts =
       partitionRefs(stack.at(begin), n, ctx.tris, s, leftBox, rightBox, stack.at(rightBegin));
+  const std::size_t nl = counts.first, nr = counts.second;
   stack.top = rightBegin + nr;
 
   TaskPool* pool = ctx.forkFor(n);
