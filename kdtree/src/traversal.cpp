@@ -110,6 +110,11 @@ Hit traverse(const std::vector<std::uint64_t>& nodes, const std::vector<detail::
             continue;
           }
         } else {
+          // Branch-free: which children a ray visits is a coin toss to the branch predictor.
+          // Narrowing a child's interval by the plane is the identity where the other child is
+          // not visited for lying outside it, so the same updates serve every case; the entry
+          // written above the stack top is live only when both are visited. (A one-sided node
+          // branches instead: measured faster, docs/kdtree.md.)
           const std::uint32_t first = belowFirst ? below : above;
           const std::uint32_t second = belowFirst ? above : below;
           const bool visitFirst = tpHi >= t0, visitSecond = tpLo <= t1;
