@@ -49,7 +49,6 @@ std::vector<std::uint64_t> foldEmptyLeaves(const std::vector<std::uint64_t>& nod
   Folder folder{nodes, {}};
   folder.out.reserve(nodes.size());
   folder.emit(0);
-  folder.out.shrink_to_fit();
   return std::move(folder.out);
 }
 

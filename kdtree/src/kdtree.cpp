@@ -27,16 +27,21 @@ struct TreeWalk {
   Stats& stats;
   double depthSum = 0.0;
 
+  /// A leaf cell: a stored leaf, or an empty one folded into its one-sided parent.
+  void countLeaf(std::uint32_t triangles, int depth) {
+    ++stats.leaves;
+    stats.indices += triangles;
+    if (triangles == 0) ++stats.emptyLeaves;
+    stats.maxDepth = std::max(stats.maxDepth, depth);
+    depthSum += depth;
+  }
+
   void visit(std::uint32_t index, const Aabb& box, int depth) {
     const detail::NodeView node{nodes[index]};
     const double weight = rootArea > 0.0 ? box.surfaceArea() / rootArea : 1.0;
     ++stats.nodes;
     if (node.isLeaf()) {
-      ++stats.leaves;
-      stats.indices += node.triangleCount();
-      if (node.triangleCount() == 0) ++stats.emptyLeaves;
-      stats.maxDepth = std::max(stats.maxDepth, depth);
-      depthSum += depth;
+      countLeaf(node.triangleCount(), depth);
       stats.sahCost += weight * config.intersectionCost * node.triangleCount();
       return;
     }
@@ -45,12 +50,9 @@ struct TreeWalk {
     below.hi[node.axis()] = node.split();
     above.lo[node.axis()] = node.split();
     if (node.oneSided()) {
-      // The folded empty leaf: a cell of the tree, with no cost of its own.
-      ++stats.leaves;
-      ++stats.emptyLeaves;
+      // The folded empty leaf has no cost of its own.
+      countLeaf(0, depth + 1);
       ++stats.foldedEmptyLeaves;
-      stats.maxDepth = std::max(stats.maxDepth, depth + 1);
-      depthSum += depth + 1;
       visit(index + 1, node.hasBelow() ? below : above, depth + 1);
       return;
     }
@@ -79,7 +81,7 @@ KdTree::KdTree(std::vector<Triangle> triangles, const Config& config) : config_(
     if (usable[i]) bounds_.extend(triangles[i].bounds());
   }
   detail::BuildOutput built = detail::buildSah(triangles, usable, bounds_, config_);
-  const std::size_t peakBuildBytes = built.peakBytes;
+  stats_.peakBuildBytes = built.peakBytes;
   nodes_ = detail::packLeafEntries(detail::foldEmptyLeaves(built.nodes), built.indices);
   built = {};
   triangles_ = detail::permuteToLeafOrder(nodes_, triangles);
@@ -88,7 +90,6 @@ KdTree::KdTree(std::vector<Triangle> triangles, const Config& config) : config_(
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
   stats_.triangles = triangles_.size();
-  stats_.peakBuildBytes = peakBuildBytes;
   stats_.bytes =
       nodes_.size() * sizeof(std::uint64_t) + triangles_.size() * sizeof(detail::LeafTriangle);
   if (nodes_.empty()) return;
