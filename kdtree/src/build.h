@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "kdtree/kdtree.h"
+#include "task_pool.h"
 
 namespace kdt::detail {
 
@@ -15,9 +16,13 @@ struct BuildOutput {
   std::size_t peakBytes = 0;  ///< largest total of the build's tracked working memory
 };
 
-/// Builds over the triangles for which `usable` is true (the others are left out of every leaf).
+/// Builds over the triangles for which `usable` is true (the others are left out of every leaf), on
+/// `threads` threads: the caller's and those of `pool` (null for one thread).
 BuildOutput buildSah(const std::vector<Triangle>& triangles, const std::vector<bool>& usable,
-                     const Aabb& bounds, const Config& config);
+                     const Aabb& bounds, const Config& config, TaskPool* pool, int threads);
+
+/// The build's thread count: config.threads, or all hardware threads where it is 0.
+int buildThreads(const Config& config);
 
 /// The depth limit for n triangles: config.maxDepth, or 8 + 1.3·log2(n) as in pbrt-v3.
 int depthLimit(const Config& config, std::size_t n);

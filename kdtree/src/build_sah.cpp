@@ -6,7 +6,7 @@
 // count.
 #include <algorithm>
 #include <cmath>
-#include <memory>
+#include <optional>
 #include <stdexcept>
 #include <thread>
 
@@ -45,33 +45,27 @@ void buildBinned(const BuildContext& ctx, RefStack& stack, std::size_t begin, st
   Aabb leftBox = box, rightBox = box;
   leftBox.hi[s.axis] = s.pos;
   rightBox.lo[s.axis] = s.pos;
+  // The upper child of a node built as a job gets a stack of its own, and the partition writes its
+  // refs there: copying them there before queueing the job kept the other threads waiting (on 1M
+  // triangles, 36 ms at the root).
+  TaskPool* pool = ctx.forkFor(n);
+  std::optional<RefStack> own;
+  if (pool != nullptr) own.emplace(kRoomPerRef * n, ctx.memory);
+  RefStack& rightStack = own ? *own : stack;
   const std::size_t mark = stack.top;
-  const std::size_t rightBegin = stack.push(n);
+  const std::size_t rightBegin = rightStack.push(n);
   // Plain variables, not a structured binding: Clang 14 (Debian 12's, used by the fuzz build)
   // cannot capture bindings in the lambdas below.
   const auto counts =
-      partitionRefs(stack.at(begin), n, ctx.tris, s, leftBox, rightBox, stack.at(rightBegin));
+      partitionRefs(stack.at(begin), n, ctx.tris, s, leftBox, rightBox, rightStack.at(rightBegin));
   const std::size_t nl = counts.first, nr = counts.second;
-  stack.top = rightBegin + nr;
+  rightStack.top = rightBegin + nr;
 
-  TaskPool* pool = ctx.forkFor(n);
   const std::size_t self = out.nodes.size();
   out.nodes.push_back(0);
-  std::uint32_t above;
-  if (pool == nullptr) {
-    above = forkChildren(
-        nullptr, out,
-        [&](Subtree& o) { buildBinned(ctx, stack, begin, nl, leftBox, depth + 1, o); },
-        [&](Subtree& o) { buildBinned(ctx, stack, rightBegin, nr, rightBox, depth + 1, o); });
-  } else {
-    // The upper child's refs are copied to a stack of its own before the job is queued.
-    RefStack own(kRoomPerRef * nr, ctx.memory);
-    std::copy_n(stack.at(rightBegin), nr, own.at(own.push(nr)));
-    stack.top = rightBegin;
-    above = forkChildren(
-        pool, out, [&](Subtree& o) { buildBinned(ctx, stack, begin, nl, leftBox, depth + 1, o); },
-        [&](Subtree& o) { buildBinned(ctx, own, 0, nr, rightBox, depth + 1, o); });
-  }
+  const std::uint32_t above = forkChildren(
+      pool, out, [&](Subtree& o) { buildBinned(ctx, stack, begin, nl, leftBox, depth + 1, o); },
+      [&](Subtree& o) { buildBinned(ctx, rightStack, rightBegin, nr, rightBox, depth + 1, o); });
   out.nodes[self] = makeInterior(s.axis, s.pos, above);
   stack.top = mark;
 }
@@ -84,33 +78,45 @@ int depthLimit(const Config& config, std::size_t n) {
   return std::min(kDepthCap, static_cast<int>(auto_));
 }
 
+int buildThreads(const Config& config) {
+  return config.threads > 0 ? config.threads
+                            : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+}
+
 BuildOutput buildSah(const std::vector<Triangle>& triangles, const std::vector<bool>& usable,
-                     const Aabb& bounds, const Config& config) {
+                     const Aabb& bounds, const Config& config, TaskPool* pool, int threads) {
   if (triangles.size() >= (std::size_t{1} << 30))
     throw std::length_error("kd-tree: more than 2^30 triangles");
-  const int threads = config.threads > 0
-                          ? config.threads
-                          : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
   MemoryTracker memory;
-  std::size_t n = 0;
-  for (std::size_t i = 0; i < triangles.size(); ++i) n += usable[i];
+  // Each thread writes the root refs of one piece of the input, behind those of the pieces before
+  // (first touching a fresh 29 MB array, mostly page faults, took 81 ms on one thread).
+  const int parts = pool != nullptr ? threads : 1;
+  const auto pieceBegin = [&](int k) { return triangles.size() * std::size_t(k) / parts; };
+  std::vector<std::size_t> firstRef(std::size_t(parts) + 1, 0);
+  for (int k = 0; k < parts; ++k) {
+    firstRef[k + 1] = firstRef[k];
+    for (std::size_t i = pieceBegin(k); i < pieceBegin(k + 1); ++i) firstRef[k + 1] += usable[i];
+  }
+  const std::size_t n = firstRef[parts];
   BuildOutput out;
   if (n == 0) return out;
   RefStack stack(kRoomPerRef * n, memory);
   Ref* root = stack.at(stack.push(n));
-  for (std::uint32_t i = 0, j = 0; i < triangles.size(); ++i)
-    if (usable[i]) root[j++] = {triangles[i].bounds(), i};
+  parallelFor(pool, parts, std::size_t(parts), [&](std::size_t first, std::size_t last) {
+    for (std::size_t k = first; k < last; ++k) {
+      std::size_t j = firstRef[k];
+      for (std::size_t i = pieceBegin(int(k)); i < pieceBegin(int(k) + 1); ++i)
+        if (usable[i]) root[j++] = {triangles[i].bounds(), static_cast<std::uint32_t>(i)};
+    }
+  });
 
   Subtree tree;
   // Room for about what the 1M bunnies need (1.44 nodes and 2.47 entries per triangle): growing
   // the arrays by doubling cost copies and page faults of up to twice their size.
   tree.nodes.reserve(n + n / 2);
   tree.indices.reserve(2 * n + n / 2);
-  std::unique_ptr<TaskPool> pool;
-  if (threads > 1) pool = std::make_unique<TaskPool>(threads);
   const std::size_t forkMin = std::max(kParallelMinTriangles, n / (kJobsPerThread * threads));
-  const BuildContext ctx{triangles,  config, depthLimit(config, n), memory, threads,
-                         pool.get(), forkMin};
+  const BuildContext ctx{triangles, config, depthLimit(config, n), memory, threads, pool, forkMin};
   buildBinned(ctx, stack, 0, n, bounds, 0, tree);
   out.nodes = std::move(tree.nodes);
   out.indices = std::move(tree.indices);

@@ -3,9 +3,10 @@
 
 #include <chrono>
 #include <cmath>
+#include <memory>
 
 #include "build.h"
-#include "fold_empty_leaves.h"
+#include "finish_tree.h"
 #include "leaf_order.h"
 #include "node.h"
 #include "pack_leaves.h"
@@ -80,11 +81,16 @@ KdTree::KdTree(std::vector<Triangle> triangles, const Config& config) : config_(
     usable[i] = !isDegenerate(triangles[i]);
     if (usable[i]) bounds_.extend(triangles[i].bounds());
   }
-  detail::BuildOutput built = detail::buildSah(triangles, usable, bounds_, config_);
+  const int threads = detail::buildThreads(config_);
+  std::unique_ptr<detail::TaskPool> pool;
+  if (threads > 1) pool = std::make_unique<detail::TaskPool>(threads);
+  detail::BuildOutput built =
+      detail::buildSah(triangles, usable, bounds_, config_, pool.get(), threads);
   stats_.peakBuildBytes = built.peakBytes;
-  nodes_ = detail::packLeafEntries(detail::foldEmptyLeaves(built.nodes), built.indices);
+  detail::FinishedTree finished = detail::finishTree(built.nodes, built.indices, triangles.size());
   built = {};
-  triangles_ = detail::permuteToLeafOrder(nodes_, triangles);
+  nodes_ = std::move(finished.nodes);
+  triangles_ = detail::gatherInLeafOrder(finished.ids, triangles, pool.get(), threads);
   triangles = {};
   stats_.buildSeconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -6,6 +6,7 @@
 
 #include <atomic>
 #include <condition_variable>
+#include <cstddef>
 #include <deque>
 #include <exception>
 #include <functional>
@@ -44,5 +45,33 @@ class TaskPool {
   bool stopping_ = false;
   std::vector<std::thread> workers_;
 };
+
+/// Runs `body(begin, end)` on `parts` contiguous pieces of [0, n): the first on the calling thread,
+/// the others as jobs of `pool` (all on the calling thread where `pool` is null). Rethrows the
+/// first failure once every piece has ended.
+template <typename Body>
+void parallelFor(TaskPool* pool, int parts, std::size_t n, const Body& body) {
+  if (pool == nullptr || parts < 2) {
+    body(std::size_t{0}, n);
+    return;
+  }
+  const auto bound = [&](int k) { return n * static_cast<std::size_t>(k) / parts; };
+  std::vector<TaskPool::Job> jobs(static_cast<std::size_t>(parts - 1));
+  for (int k = 1; k < parts; ++k) {
+    jobs[k - 1].run = [&body, begin = bound(k), end = bound(k + 1)] { body(begin, end); };
+    pool->submit(jobs[k - 1]);
+  }
+  std::exception_ptr failure;
+  try {
+    body(std::size_t{0}, bound(1));
+  } catch (...) {
+    failure = std::current_exception();
+  }
+  for (TaskPool::Job& job : jobs) {
+    pool->waitFor(job);
+    if (!failure) failure = job.failure;
+  }
+  if (failure) std::rethrow_exception(failure);
+}
 
 }  // namespace kdt::detail

@@ -48,7 +48,7 @@ struct StackEntry {
 
 /// The closest hit (AnyHit false) or the first hit found (AnyHit true) among the leaves' triangles.
 template <bool AnyHit, TriangleTest Test>
-Hit traverse(const std::vector<std::uint64_t>& nodes, const std::vector<detail::LeafTriangle>& tris,
+Hit traverse(const std::vector<std::uint64_t>& nodes, const detail::LeafTriangles& tris,
              const Aabb& bounds, const Ray& ray, float tMin, float tMax) {
   Hit hit;
   if (nodes.empty() || !finite(ray.org) || !finite(ray.dir) || !(tMin <= tMax)) return hit;

@@ -5,6 +5,9 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <memory>
+#include <new>
+#include <utility>
 #include <vector>
 
 #include "kdtree/geometry.h"
@@ -74,6 +77,26 @@ struct LeafTriangle {
   Triangle triangle;
   std::uint32_t id;
 };
+
+/// std::allocator, except that an element constructed without arguments is left unwritten (an
+/// aggregate of floats and an integer needs no constructor to exist), so that resize() touches no
+/// memory and the build's threads fill, and first touch, their own parts of the array at once:
+/// page faults are most of the cost of writing a fresh 40 MB array (docs/kdtree.md).
+template <typename T>
+struct NoInitAllocator : std::allocator<T> {
+  template <typename U>
+  struct rebind {
+    using other = NoInitAllocator<U>;
+  };
+  template <typename U>
+  void construct(U*) noexcept {}
+  template <typename U, typename... Args>
+  void construct(U* p, Args&&... args) {
+    ::new (static_cast<void*>(p)) U(std::forward<Args>(args)...);
+  }
+};
+
+using LeafTriangles = std::vector<LeafTriangle, NoInitAllocator<LeafTriangle>>;
 }  // namespace detail
 
 /// Whether a triangle can never be hit: a non-finite coordinate or zero area (its edge vectors'
@@ -110,7 +133,7 @@ class KdTree {
  private:
   struct Node;  // 8 bytes, defined in the build
   std::vector<std::uint64_t> nodes_;
-  std::vector<detail::LeafTriangle> triangles_;  // in leaf order (kdtree/src/leaf_order.h)
+  detail::LeafTriangles triangles_;  // in leaf order (kdtree/src/leaf_order.h)
   Aabb bounds_;
   Config config_;
   Stats stats_;
