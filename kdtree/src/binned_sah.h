@@ -5,11 +5,14 @@
 // triangles in any order, without the sorted event lists of the exact sweep.
 #pragma once
 
+#include <algorithm>
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <utility>
 #include <vector>
 
+#include "clip.h"
 #include "kdtree/kdtree.h"
 #include "sah_sweep.h"
 
@@ -21,16 +24,68 @@ struct Ref {
   std::uint32_t tri;
 };
 
-/// The cheapest bin boundary strictly inside `box` (found is false when the box is flat on every
-/// axis). The counts are those of the bins, so the cost is an estimate; the split itself is exact.
+inline constexpr int kMaxBins = 256;
+
+/// Per axis, how many triangles' bounds start and end in each of a node's bins.
+class BinCounts {
+ public:
+  BinCounts(const Aabb& box, const Config& config);
+
+  void add(const Aabb& b) {
+    for (int a = 0; a < 3; ++a) {
+      ++starts_[a][bin(a, b.lo[a])];
+      ++ends_[a][bin(a, b.hi[a])];
+    }
+  }
+  /// Adds the counts of the same node's other triangles.
+  void merge(const BinCounts& other);
+  /// The cheapest bin boundary strictly inside the box for the node's `n` triangles (found is
+  /// false when the box is flat on every axis). The counts are those of the bins, so the cost is
+  /// an estimate; the split itself is exact.
+  SplitChoice best(std::size_t n, const Config& config) const;
+
+ private:
+  int bin(int a, float x) const {
+    // The clamp also catches the float product rounding up to `bins` at the box's top.
+    return std::clamp(static_cast<int>((x - lo_[a]) * scale_[a]), 0, bins_ - 1);
+  }
+
+  Aabb box_;
+  int bins_;
+  float lo_[3], scale_[3];
+  std::array<std::uint32_t, kMaxBins> starts_[3]{}, ends_[3]{};
+};
+
+/// The binned split of the `n` refs at `refs` in `box`: BinCounts::best over their bounds.
 SplitChoice findBinnedSplit(const Ref* refs, std::size_t n, const Aabb& box, const Config& config);
 
-/// Distributes the `n` refs at `refs` to the children of the split: a triangle whose bounds end at
-/// or below the plane goes left, one that starts at or above it right, one in the plane to the side
-/// `s` chose, and a straddler is clipped to each child's box (perfect splits) and goes where its
-/// clip is not empty. The left child's refs are written over `refs`, in order (each ref gives at
-/// most one, so none is overwritten before it is read), the right child's at `right` (room for
-/// `n`). Returns the two counts.
+/// Where the split `s` puts a triangle whose bounds in the node are `r`: a triangle whose bounds
+/// end at or below the plane goes left, one that starts at or above it right, one in the plane to
+/// the side `s` chose, and a straddler is clipped to each child's box (perfect splits) and goes
+/// where its clip is not empty. Calls left(ref) and right(ref) for the child refs it makes.
+template <typename Left, typename Right>
+void splitRef(const Ref& r, const Triangle& tri, const SplitChoice& s, const Aabb& leftBox,
+              const Aabb& rightBox, Left left, Right right) {
+  const float lo = r.box.lo[s.axis], hi = r.box.hi[s.axis];
+  if (lo == hi && lo == s.pos) {
+    if (s.planarLeft)
+      left(r);
+    else
+      right(r);
+  } else if (hi <= s.pos) {
+    left(r);
+  } else if (lo >= s.pos) {
+    right(r);
+  } else {
+    const Aabb l = clipTriangleBounds(tri, leftBox), rr = clipTriangleBounds(tri, rightBox);
+    if (!l.empty()) left(Ref{l, r.tri});
+    if (!rr.empty()) right(Ref{rr, r.tri});
+  }
+}
+
+/// Distributes the `n` refs at `refs` to the children of the split (splitRef). The left child's
+/// refs are written over `refs`, in order (each ref gives at most one, so none is overwritten
+/// before it is read), the right child's at `right` (room for `n`). Returns the two counts.
 std::pair<std::size_t, std::size_t> partitionRefs(Ref* refs, std::size_t n,
                                                   const std::vector<Triangle>& tris,
                                                   const SplitChoice& s, const Aabb& leftBox,

@@ -1,9 +1,9 @@
 // The SAH build. Nodes with more than Config::binnedAbove triangles choose their plane by min-max
 // binning (Shevtsov, Soupikov & Kapustin 2007; binned_sah.cpp) over an unsorted list of clipped
-// triangle bounds. Below that, the O(N log N) build of Wald & Havran (sweep_build.cpp) takes over.
-// Subtrees at the top are built as jobs of a pool of threads (task_pool.h), each into its own
-// arrays, and appended in depth-first order, so that the node array is the same for any thread
-// count.
+// triangle bounds (the root over the triangles themselves, root_split.h). Below that, the O(N log
+// N) build of Wald & Havran (sweep_build.cpp) takes over. Subtrees at the top are built as jobs of
+// a pool of threads (task_pool.h), each into its own arrays, and appended in depth-first order, so
+// that the node array is the same for any thread count.
 #include <algorithm>
 #include <cmath>
 #include <optional>
@@ -12,6 +12,7 @@
 
 #include "binned_sah.h"
 #include "build.h"
+#include "root_split.h"
 #include "scratch_stack.h"
 #include "subtree.h"
 #include "sweep_build.h"
@@ -31,17 +32,22 @@ constexpr std::size_t kRoomPerRef = 3;
 /// as the vectors grew).
 using RefStack = ScratchStack<Ref>;
 
-/// Builds the subtree of the `n` refs at `begin` in `stack`, whose box is `box`.
 void buildBinned(const BuildContext& ctx, RefStack& stack, std::size_t begin, std::size_t n,
-                 const Aabb& box, int depth, Subtree& out) {
-  SplitChoice s;
-  if (n > ctx.config.binnedAbove && depth < ctx.maxDepth)
-    s = findBinnedSplit(stack.at(begin), n, box, ctx.config);
-  // Where binning sees no gain, the exact sweep decides, down to whether to split at all.
-  if (!s.found || s.cost > double(ctx.config.intersectionCost) * double(n)) {
-    sweepBuild(ctx, stack.at(begin), n, box, depth, out);
-    return;
-  }
+                 const Aabb& box, int depth, Subtree& out);
+
+/// Whether a binned split is worth making; where it is not, the exact sweep decides, down to
+/// whether to split at all.
+bool worthSplitting(const BuildContext& ctx, const SplitChoice& s, std::size_t n) {
+  return s.found && s.cost <= double(ctx.config.intersectionCost) * double(n);
+}
+
+/// Makes the split `s` of a node of `n` triangles in `box`, whose left child's refs
+/// `partition(leftBox, rightBox, right)` writes at `leftBegin` in `stack` and its right child's at
+/// `right` (room for `n`), returning the two counts; then builds both children.
+template <typename Partition>
+void splitNode(const BuildContext& ctx, RefStack& stack, std::size_t leftBegin, std::size_t n,
+               const Aabb& box, const SplitChoice& s, int depth, Subtree& out,
+               Partition partition) {
   Aabb leftBox = box, rightBox = box;
   leftBox.hi[s.axis] = s.pos;
   rightBox.lo[s.axis] = s.pos;
@@ -56,18 +62,52 @@ void buildBinned(const BuildContext& ctx, RefStack& stack, std::size_t begin, st
   const std::size_t rightBegin = rightStack.push(n);
   // Plain variables, not a structured binding: Clang 14 (Debian 12's, used by the fuzz build)
   // cannot capture bindings in the lambdas below.
-  const auto counts =
-      partitionRefs(stack.at(begin), n, ctx.tris, s, leftBox, rightBox, rightStack.at(rightBegin));
+  const auto counts = partition(leftBox, rightBox, rightStack.at(rightBegin));
   const std::size_t nl = counts.first, nr = counts.second;
   rightStack.top = rightBegin + nr;
 
   const std::size_t self = out.nodes.size();
   out.nodes.push_back(0);
   const std::uint32_t above = forkChildren(
-      pool, out, [&](Subtree& o) { buildBinned(ctx, stack, begin, nl, leftBox, depth + 1, o); },
+      pool, out, [&](Subtree& o) { buildBinned(ctx, stack, leftBegin, nl, leftBox, depth + 1, o); },
       [&](Subtree& o) { buildBinned(ctx, rightStack, rightBegin, nr, rightBox, depth + 1, o); });
   out.nodes[self] = makeInterior(s.axis, s.pos, above);
   stack.top = mark;
+}
+
+/// Builds the subtree of the `n` refs at `begin` in `stack`, whose box is `box`.
+void buildBinned(const BuildContext& ctx, RefStack& stack, std::size_t begin, std::size_t n,
+                 const Aabb& box, int depth, Subtree& out) {
+  SplitChoice s;
+  if (n > ctx.config.binnedAbove && depth < ctx.maxDepth)
+    s = findBinnedSplit(stack.at(begin), n, box, ctx.config);
+  if (!worthSplitting(ctx, s, n)) {
+    sweepBuild(ctx, stack.at(begin), n, box, depth, out);
+    return;
+  }
+  // The left child's refs overwrite the node's (partitionRefs).
+  splitNode(ctx, stack, begin, n, box, s, depth, out,
+            [&](const Aabb& leftBox, const Aabb& rightBox, Ref* right) {
+              return partitionRefs(stack.at(begin), n, ctx.tris, s, leftBox, rightBox, right);
+            });
+}
+
+/// Builds the whole tree of the `n` usable triangles, whose box is `box`: the root straight from
+/// the triangles (root_split.h).
+void buildRoot(const BuildContext& ctx, const RootInput& in, RefStack& stack, std::size_t n,
+               const Aabb& box, Subtree& out) {
+  SplitChoice s;
+  if (n > ctx.config.binnedAbove && ctx.maxDepth > 0) s = findRootSplit(in, n, box, ctx.config);
+  const std::size_t begin = stack.push(n);
+  if (!worthSplitting(ctx, s, n)) {
+    writeRootRefs(in, stack.at(begin));
+    sweepBuild(ctx, stack.at(begin), n, box, 0, out);
+    return;
+  }
+  splitNode(ctx, stack, begin, n, box, s, 0, out,
+            [&](const Aabb& leftBox, const Aabb& rightBox, Ref* right) {
+              return partitionRoot(in, s, leftBox, rightBox, stack.at(begin), right);
+            });
 }
 
 }  // namespace
@@ -88,27 +128,11 @@ BuildOutput buildSah(const std::vector<Triangle>& triangles, const std::vector<b
   if (triangles.size() >= (std::size_t{1} << 30))
     throw std::length_error("kd-tree: more than 2^30 triangles");
   MemoryTracker memory;
-  // Each thread writes the root refs of one piece of the input, behind those of the pieces before
-  // (first touching a fresh 29 MB array, mostly page faults, took 81 ms on one thread).
-  const int parts = pool != nullptr ? threads : 1;
-  const auto pieceBegin = [&](int k) { return triangles.size() * std::size_t(k) / parts; };
-  std::vector<std::size_t> firstRef(std::size_t(parts) + 1, 0);
-  for (int k = 0; k < parts; ++k) {
-    firstRef[k + 1] = firstRef[k];
-    for (std::size_t i = pieceBegin(k); i < pieceBegin(k + 1); ++i) firstRef[k + 1] += usable[i];
-  }
-  const std::size_t n = firstRef[parts];
+  std::size_t n = 0;
+  for (std::size_t i = 0; i < triangles.size(); ++i) n += usable[i];
   BuildOutput out;
   if (n == 0) return out;
   RefStack stack(kRoomPerRef * n, memory);
-  Ref* root = stack.at(stack.push(n));
-  parallelFor(pool, parts, std::size_t(parts), [&](std::size_t first, std::size_t last) {
-    for (std::size_t k = first; k < last; ++k) {
-      std::size_t j = firstRef[k];
-      for (std::size_t i = pieceBegin(int(k)); i < pieceBegin(int(k) + 1); ++i)
-        if (usable[i]) root[j++] = {triangles[i].bounds(), static_cast<std::uint32_t>(i)};
-    }
-  });
 
   Subtree tree;
   // Room for about what the 1M bunnies need (1.44 nodes and 2.47 entries per triangle): growing
@@ -117,7 +141,7 @@ BuildOutput buildSah(const std::vector<Triangle>& triangles, const std::vector<b
   tree.indices.reserve(2 * n + n / 2);
   const std::size_t forkMin = std::max(kParallelMinTriangles, n / (kJobsPerThread * threads));
   const BuildContext ctx{triangles, config, depthLimit(config, n), memory, threads, pool, forkMin};
-  buildBinned(ctx, stack, 0, n, bounds, 0, tree);
+  buildRoot(ctx, {triangles, usable, pool, pool != nullptr ? threads : 1}, stack, n, bounds, tree);
   out.nodes = std::move(tree.nodes);
   out.indices = std::move(tree.indices);
   out.peakBytes = memory.peak() + out.nodes.capacity() * sizeof(std::uint64_t) +
