@@ -19,11 +19,13 @@ namespace kdt::detail {
 
 /// Below this many triangles a subtree is not worth a job of its own.
 inline constexpr std::size_t kParallelMinTriangles = 4096;
-/// Jobs per thread the build aims for: enough that the threads finish together, few enough that
-/// copying each job's input and appending its output costs little. Nested jobs hold their input
-/// copies at once, so fewer jobs also lower the peak: on 1M triangles and 2 threads 16 jobs per
-/// thread peaked at 178–236 MB and 4 at 162–186 MB, at the same build time (docs/kdtree.md).
-inline constexpr std::size_t kJobsPerThread = 4;
+/// Jobs per thread the build aims for: enough that the threads finish together where the top
+/// splits are lopsided, few enough that the jobs' working memory stays small. Each job's stack is
+/// fresh memory, first touched page by page (page faults cost about 10 µs each on the machines
+/// measured), where one thread reuses the pages of the subtrees it has finished. On 1M triangles
+/// and 2 threads (best 5 of 6 builds, two runs each): 1 job per thread 874–896 ms, 2 866–908 ms,
+/// 4 944–1047 ms; 2 keeps a second job per thread for balance at no cost (docs/kdtree.md).
+inline constexpr std::size_t kJobsPerThread = 2;
 
 struct Subtree {
   std::vector<std::uint64_t> nodes;
