@@ -22,54 +22,69 @@ bool finite(Vec3 v) {
   return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
 }
 
+/// Whether the ray has a subnormal direction component. Its float reciprocal overflows, so a
+/// plane distance (split − o)·(1/d) would come out ±inf, or NaN for a ray starting on the plane,
+/// where the ray meets the plane at a finite t: such rays compute plane distances in double.
+bool hasSubnormalDirection(const Ray& ray) {
+  const auto subnormal = [](float d) {
+    return d != 0.0f && std::fabs(d) < std::numeric_limits<float>::min();
+  };
+  return subnormal(ray.dir.x) || subnormal(ray.dir.y) || subnormal(ray.dir.z);
+}
+
 /// Clips the ray to the box. Axes along which the ray does not move are tested by position, so
 /// that 0·inf never turns into NaN. Min and max instead of a swap and an early exit: which slab
 /// distance is nearer is a coin toss to the branch predictor.
-inline bool clipToBox(const float org[3], const float dir[3], const float rcp[3], const Aabb& box,
-                      float& t0, float& t1) {
-  const float lo[3] = {box.lo.x, box.lo.y, box.lo.z}, hi[3] = {box.hi.x, box.hi.y, box.hi.z};
+template <typename Real>
+inline bool clipToBox(const Real org[3], const Real dir[3], const Real rcp[3], const Aabb& box,
+                      Real& t0, Real& t1) {
+  const Real lo[3] = {box.lo.x, box.lo.y, box.lo.z}, hi[3] = {box.hi.x, box.hi.y, box.hi.z};
   for (int a = 0; a < 3; ++a) {
-    if (dir[a] == 0.0f) {
+    if (dir[a] == 0) {
       if (org[a] < lo[a] || org[a] > hi[a]) return false;
       continue;
     }
-    const float tLo = (lo[a] - org[a]) * rcp[a], tHi = (hi[a] - org[a]) * rcp[a];
-    const float tn = std::min(tLo, tHi), tf = std::max(tLo, tHi);
-    t0 = std::max(t0, tn - std::fabs(tn) * kWiden);
-    t1 = std::min(t1, tf + std::fabs(tf) * kWiden);
+    const Real tLo = (lo[a] - org[a]) * rcp[a], tHi = (hi[a] - org[a]) * rcp[a];
+    const Real tn = std::min(tLo, tHi), tf = std::max(tLo, tHi);
+    t0 = std::max(t0, tn - std::fabs(tn) * Real(kWiden));
+    t1 = std::min(t1, tf + std::fabs(tf) * Real(kWiden));
   }
   return t0 <= t1;
 }
 
+template <typename Real>
 struct StackEntry {
   std::uint32_t node;
-  float t0, t1;
+  Real t0, t1;
 };
 
 /// The closest hit (AnyHit false) or the first hit found (AnyHit true) among the leaves' triangles.
-template <bool AnyHit, TriangleTest Test>
+/// Real is the type of the cells' t-intervals and plane distances: float, or double for a ray
+/// with a subnormal direction component. (The float widening bound then covers double's smaller
+/// rounding errors with room to spare.)
+template <bool AnyHit, TriangleTest Test, typename Real>
 Hit traverse(const std::vector<std::uint64_t>& nodes, const detail::LeafTriangles& tris,
              const Aabb& bounds, const Ray& ray, float tMin, float tMax) {
   Hit hit;
   if (nodes.empty() || !finite(ray.org) || !finite(ray.dir) || !(tMin <= tMax)) return hit;
   if (ray.dir.x == 0.0f && ray.dir.y == 0.0f && ray.dir.z == 0.0f) return hit;
   // Plain arrays: indexing Vec3 by a run-time axis compiles to a chain of selects.
-  const float org[3] = {ray.org.x, ray.org.y, ray.org.z};
-  const float dir[3] = {ray.dir.x, ray.dir.y, ray.dir.z};
-  const float rcp[3] = {1.0f / ray.dir.x, 1.0f / ray.dir.y, 1.0f / ray.dir.z};
-  float t0 = tMin, t1 = tMax;
+  const Real org[3] = {ray.org.x, ray.org.y, ray.org.z};
+  const Real dir[3] = {ray.dir.x, ray.dir.y, ray.dir.z};
+  const Real rcp[3] = {1 / dir[0], 1 / dir[1], 1 / dir[2]};
+  Real t0 = tMin, t1 = tMax;
   if (!clipToBox(org, dir, rcp, bounds, t0, t1)) return hit;
   const WatertightRay wr(ray);
   float best = tMax;
 
-  StackEntry stack[kStackSize];
+  StackEntry<Real> stack[kStackSize];
   int top = 0;
   std::uint32_t index = 0;
   for (;;) {
     const detail::NodeView node{nodes[index]};
     if (!node.isLeaf()) {
       const int axis = node.axis();
-      const float split = node.split(), o = org[axis], d = dir[axis];
+      const Real split = node.split(), o = org[axis], d = dir[axis];
       // The child below is the next node, and so is the only child of a one-sided node (an
       // empty leaf folded into it, see node.h), whichever side that child is on.
       const bool hasBelow = node.hasBelow(), hasAbove = node.hasAbove();
@@ -77,7 +92,7 @@ Hit traverse(const std::vector<std::uint64_t>& nodes, const detail::LeafTriangle
       // The child above is usually far away: fetching it early measured ~10% faster on random
       // rays (docs/kdtree.md).
       __builtin_prefetch(&nodes[above]);
-      if (d == 0.0f) {
+      if (d == 0) {
         // Parallel to the plane: the ray stays on its side, or in the plane, where both sides
         // (and the planar triangles put on either) must be seen.
         const bool inBelow = o <= split && hasBelow, inAbove = o >= split && hasAbove;
@@ -87,14 +102,14 @@ Hit traverse(const std::vector<std::uint64_t>& nodes, const detail::LeafTriangle
           continue;
         }
       } else {
-        const float tp = (split - o) * rcp[axis];
-        const float err = std::fabs(tp) * kWiden;
-        const float tpLo = tp - err, tpHi = tp + err;
+        const Real tp = (split - o) * rcp[axis];
+        const Real err = std::fabs(tp) * Real(kWiden);
+        const Real tpLo = tp - err, tpHi = tp + err;
         // The ray is below the plane for t < tp when it moves up, above it when it moves down,
         // so the sign of d alone orders the children: this also holds for a ray starting on the
         // plane, whose first child is then seen on [t0, 0], where a planar triangle at t = 0
         // may lie.
-        const bool belowFirst = d > 0.0f;
+        const bool belowFirst = d > 0;
         if (node.oneSided()) {
           // The only child is the next node; the ray sees it on the part of its interval on
           // that child's side, if any.
@@ -168,6 +183,14 @@ Hit traverse(const std::vector<std::uint64_t>& nodes, const detail::LeafTriangle
     t0 = stack[top].t0;
     t1 = stack[top].t1;
   }
+}
+
+template <bool AnyHit, TriangleTest Test>
+Hit traverse(const std::vector<std::uint64_t>& nodes, const detail::LeafTriangles& tris,
+             const Aabb& bounds, const Ray& ray, float tMin, float tMax) {
+  if (hasSubnormalDirection(ray))
+    return traverse<AnyHit, Test, double>(nodes, tris, bounds, ray, tMin, tMax);
+  return traverse<AnyHit, Test, float>(nodes, tris, bounds, ray, tMin, tMax);
 }
 
 }  // namespace

@@ -1,14 +1,16 @@
 // The watertight test of triangle_intersect.h on four triangles at once, one per SIMD lane (GCC
 // and Clang vector extensions, so it compiles to SSE, NEON or scalar code alike). Each lane does
 // the scalar test's operations in the same order on the same floats, so t, u and v are the same
-// bits as one scalar test would give; where any lane needs the double-precision fallback (an edge
-// function exactly zero), the four triangles go through the scalar test instead. The gain is
-// fewer unpredictable branches: on incoherent rays whether a ray passes a triangle is a coin
-// toss, one misprediction per triangle for the scalar test, one per four here.
+// bits as one scalar test would give; where the scalar test would take another path (an edge
+// function exactly zero, a subnormal det or z-distance, a ray whose shear underflows), the four
+// go through the scalar test instead. The gain is fewer unpredictable branches: on
+// incoherent rays whether a ray passes a triangle is a coin toss, one misprediction per triangle
+// for the scalar test, one per four here.
 #pragma once
 
 #include <cstdint>
 #include <cstring>
+#include <limits>
 
 #include "kdtree/triangle_intersect.h"
 
@@ -21,6 +23,23 @@ struct LaneHit {
   int lane = -1;  ///< the lane of the closest hit (AnyHit: of a hit), −1 for none
   float t = 0.0f, u = 0.0f, v = 0.0f;
 };
+
+/// The four triangles through the scalar test: the rare path, kept out of line so that the
+/// common one stays short.
+template <bool AnyHit>
+[[gnu::noinline, gnu::cold]] LaneHit intersectOneByOne(const WatertightRay& r,
+                                                       const Triangle* const tri[4], float tMin,
+                                                       float tMax) {
+  LaneHit hit;
+  for (int lane = 0; lane < 4; ++lane) {
+    float t, u, v;
+    if (!intersectWatertight(r, *tri[lane], tMin, tMax, t, u, v)) continue;
+    if (hit.lane >= 0 && !(t < hit.t)) continue;
+    hit = {lane, t, u, v};
+    if constexpr (AnyHit) return hit;
+  }
+  return hit;
+}
 
 /// Tests `tri[0..3]` (repeat one to fill lanes) against the ray with t in [tMin, tMax].
 template <bool AnyHit>
@@ -39,17 +58,9 @@ inline LaneHit intersectWatertight4(const WatertightRay& r, const Triangle* cons
   const Float4 u = cx * by - cy * bx, v = ax * cy - ay * cx, w = bx * ay - by * ax;
 
   LaneHit hit;
+  if (r.inDouble) return intersectOneByOne<AnyHit>(r, tri, tMin, tMax);
   const Int4 zero = (u == 0.0f) | (v == 0.0f) | (w == 0.0f);
-  if (zero[0] | zero[1] | zero[2] | zero[3]) {
-    for (int lane = 0; lane < 4; ++lane) {
-      float t, uu, vv;
-      if (!intersectWatertight(r, *tri[lane], tMin, tMax, t, uu, vv)) continue;
-      if (hit.lane >= 0 && !(t < hit.t)) continue;
-      hit = {lane, t, uu, vv};
-      if constexpr (AnyHit) return hit;
-    }
-    return hit;
-  }
+  if (zero[0] | zero[1] | zero[2] | zero[3]) return intersectOneByOne<AnyHit>(r, tri, tMin, tMax);
   const Int4 outside =
       ((u < 0.0f) | (v < 0.0f) | (w < 0.0f)) & ((u > 0.0f) | (v > 0.0f) | (w > 0.0f));
   const Float4 det = u + v + w;
@@ -64,9 +75,26 @@ inline LaneHit intersectWatertight4(const WatertightRay& r, const Triangle* cons
   Float4 tScaled, absDet;
   std::memcpy(&tScaled, &scaledBits, 16);
   std::memcpy(&absDet, &absDetBits, 16);
+  const Int4 facing = ~outside & (det != 0.0f);
   const Int4 inRange = (tScaled >= tMin * absDet) & (tScaled <= tMax * absDet);
-  const Int4 valid = ~outside & (det != 0.0f) & inRange;
-  if (!(valid[0] | valid[1] | valid[2] | valid[3])) return hit;
+  const Int4 valid = facing & inRange;
+  // Where the scalar test goes to double (a subnormal det or z-distance), so do the four; a
+  // z-distance of exactly 0 goes too, so that one comparison of the least of the four values does.
+  const Int4 magnitude = Int4{} + 0x7FFFFFFF;
+  const auto abs = [&](Float4 x) {
+    Int4 bits;
+    std::memcpy(&bits, &x, 16);
+    bits &= magnitude;
+    std::memcpy(&x, &bits, 16);
+    return x;
+  };
+  const auto least = [](Float4 x, Float4 y) { return x < y ? x : y; };
+  const Float4 smallest = least(least(absDet, abs(az)), least(abs(bz), abs(cz)));
+  const Int4 subnormal = facing & (smallest < std::numeric_limits<float>::min());
+  const Int4 any = valid | subnormal;
+  if (!(any[0] | any[1] | any[2] | any[3])) return hit;
+  if (subnormal[0] | subnormal[1] | subnormal[2] | subnormal[3])
+    return intersectOneByOne<AnyHit>(r, tri, tMin, tMax);
   const Float4 rcpDet = 1.0f / det;
   const Float4 tHit = t * rcpDet;
   for (int lane = 0; lane < 4; ++lane) {

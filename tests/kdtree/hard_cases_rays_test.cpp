@@ -141,6 +141,29 @@ TEST(HardCases, TrianglesInASplitPlaneAreHitFromBothSides) {
   EXPECT_EQ(misses, 0);
 }
 
+/// Triangles 2^-66 across, seen from 2^30 away: the edge functions and their sum (det) are
+/// subnormal in float, so 1/det overflows and t·(1/det) would be inf, while t itself is a normal
+/// float. Each is hit at its distance. Budget: zero misses, and t within 1e-6 of 2^30 relative.
+TEST(HardCases, TrianglesTooSmallForFloatEdgeFunctionsAreHitAtTheirDistance) {
+  const float s = std::ldexp(1.0f, -66), far = std::ldexp(1.0f, 30);
+  std::mt19937 rng(87);
+  std::uniform_real_distribution<float> u(0.05f, 0.3f);
+  int misses = 0;
+  for (int i = 0; i < 200; ++i) {
+    const Vec3 corner{float(i % 7) * s, float(i % 5) * s, float(i % 3) * s};
+    const std::vector<Triangle> tris = {{corner, corner + Vec3{s, 0, 0}, corner + Vec3{0, s, 0}}};
+    const KdTree tree(tris);
+    const Ray ray{corner + Vec3{u(rng) * s, u(rng) * s, -far}, {0, 0, 1}};
+    for (const float tMax : {kInf, 2.0f * far}) {
+      const Hit h = tree.intersect(ray, 0.0f, tMax);
+      const bool right = h.valid() && std::fabs(h.t - far) <= 1e-6f * far;
+      if ((!right || !tree.occluded(ray, 0.0f, tMax)) && ++misses <= 5)
+        ADD_FAILURE() << "t " << h.t << " for " << str(ray, 0.0f, tMax);
+    }
+  }
+  EXPECT_EQ(misses, 0);
+}
+
 /// Rays starting on a split plane and running inside it, over triangles lying in that plane
 /// (edge-on: never hit) and across cubes standing on it: the tree agrees with brute force.
 TEST(HardCases, RaysInsideAndStartingOnSplitPlanesAgreeWithBruteForce) {

@@ -101,6 +101,66 @@ TEST(KdTree, AgreesOnRaysAimedAtOpenTileEdges) {
   }
 }
 
+/// As countFailures, except where brute force's hit lies within the test's own error bound
+/// (watertightErrorBounds) of tMin: an origin on the triangle's plane, whose exact hit may lie
+/// before the segment. The tree, which visits no cell behind the origin, may then rightly give
+/// the next hit instead: brute force's over the rest of the segment, beyond that bound.
+int countFailuresBeyondStart(const KdTree& tree, const Reference& reference,
+                             const std::vector<Triangle>& tris, const Ray& ray, float tMin,
+                             float tMax, int& failures) {
+  const std::string problem = compare(tree, reference, ray, tMin, tMax);
+  if (problem.empty()) return failures;
+  const Hit got = tree.intersect(ray, tMin, tMax);
+  float start = tMin;
+  for (int skipped = 0; skipped < 8; ++skipped) {
+    const Hit want = reference.intersect(ray, start, tMax);
+    if (!want.valid()) break;
+    const float bound = watertightErrorBounds(WatertightRay(ray), tris[want.prim], want.t).t;
+    if (!(want.t - tMin <= bound)) break;  // unambiguous: the tree had to find this one
+    start = std::nextafter(want.t + bound, kInf);
+    const Hit next = reference.intersect(ray, start, tMax);
+    if (next.valid() == got.valid() && (!got.valid() || got.t == next.t)) return failures;
+  }
+  if (++failures <= 5) ADD_FAILURE() << problem;
+  return failures;
+}
+
+/// Origins a few ulps off the cubes' face planes, which the build cuts empty space at (one-sided
+/// nodes), aimed at the cubes' edges and corners, where the planes of nested nodes cross the ray
+/// at the same t as the hit: a cell interval narrowed by a rounding error the wrong way loses it.
+/// The lattice is scaled by an inexact factor, so that the plane distances round, and centred on
+/// 0, so that the ulps around the planes through 0 are subnormal: an origin there aimed at a
+/// point in the same plane has a subnormal direction component, whose float reciprocal
+/// overflows.
+TEST(KdTree, AgreesOnRaysFromJustOffFacePlanesAimedAtCubeEdges) {
+  const auto place = [](Vec3 latticePoint) {
+    return (latticePoint - Vec3{2.0f, 2.0f, 2.0f}) * 0.37f;
+  };
+  std::vector<Triangle> tris = latticeCubes(3);
+  for (Triangle& t : tris)
+    for (Vec3* v : {&t.v0, &t.v1, &t.v2}) *v = place(*v);
+  const KdTree tree(tris);
+  const Reference reference(tris);
+  std::mt19937 rng(39);
+  std::uniform_int_distribution<int> lattice(0, 5), ulps(-4, 4), axisOf(0, 2);
+  std::uniform_real_distribution<float> u(-0.5f, 5.5f), along(0.0f, 1.0f);
+  int failures = 0;
+  for (int i = 0; i < 40000; ++i) {
+    Vec3 target{float(lattice(rng)), float(lattice(rng)), float(lattice(rng))};
+    if (i % 2) target[axisOf(rng)] += along(rng);  // on an edge, else at a corner
+    Vec3 org{u(rng), u(rng), u(rng)};
+    const int planeAxis = axisOf(rng);
+    // Half of the origins lie by the plane of the target's face, half by any lattice plane.
+    org[planeAxis] = (i % 4 < 2) ? target[planeAxis] : float(lattice(rng));
+    org = place(org);
+    for (int k = ulps(rng); k != 0; k += k > 0 ? -1 : 1)
+      org[planeAxis] = std::nextafter(org[planeAxis], k > 0 ? kInf : -kInf);
+    const Ray ray{org, place(target) - org};
+    countFailuresBeyondStart(tree, reference, tris, ray, 0.0f, kInf, failures);
+    countFailuresBeyondStart(tree, reference, tris, ray, 0.0f, 1.0f, failures);
+  }
+}
+
 /// Rays inside the plane of a flat scene and rays grazing the scene's box faces.
 TEST(KdTree, AgreesOnRaysInsideTheSceneOfCoplanarTriangles) {
   std::vector<Triangle> tris = randomSoup(200, {{0, 0, 0}, {1, 1, 1}}, 0.1f, 32);

@@ -3,7 +3,10 @@
 // +z, and the three 2D edge functions are evaluated identically for both triangles that share an
 // edge, so a ray through that edge hits at least one of them. Where an edge function is exactly
 // zero it is recomputed in double precision, in which the products of floats are exact (the
-// paper's fallback). Möller & Trumbore (1997) is kept for comparison.
+// paper's fallback). The paper's guarantee assumes that nothing underflows; where the float test
+// may have (a subnormal shear, determinant or z-distance), the whole test is done in double,
+// where products of floats never underflow. Möller & Trumbore
+// (1997) is kept for comparison.
 #pragma once
 
 #include <cmath>
@@ -19,11 +22,14 @@ enum class TriangleTest { Watertight, MollerTrumbore };
 
 /// Per-ray constants of the watertight test: the axis permutation and the shear.
 struct WatertightRay {
-  Vec3 org;
+  Vec3 org, dir;
   int kx = 0, ky = 1, kz = 2;
   float sx = 0, sy = 0, sz = 0;
+  /// Whether the float shear lost digits to underflow (or overflow): the ray is then tested in
+  /// double against every triangle.
+  bool inDouble = false;
 
-  explicit WatertightRay(const Ray& ray) : org(ray.org) {
+  explicit WatertightRay(const Ray& ray) : org(ray.org), dir(ray.dir) {
     const float ax = std::fabs(ray.dir.x), ay = std::fabs(ray.dir.y), az = std::fabs(ray.dir.z);
     kz = (ax > ay) ? (ax > az ? 0 : 2) : (ay > az ? 1 : 2);
     kx = kz == 2 ? 0 : kz + 1;
@@ -33,10 +39,18 @@ struct WatertightRay {
     sx = ray.dir[kx] / ray.dir[kz];
     sy = ray.dir[ky] / ray.dir[kz];
     sz = 1.0f / ray.dir[kz];
+    const auto lost = [](float s, float d) {
+      return d != 0.0f && !(std::fabs(s) >= std::numeric_limits<float>::min());
+    };
+    inDouble = lost(sx, ray.dir[kx]) || lost(sy, ray.dir[ky]) || lost(sz, 1.0f) || std::isinf(sz);
   }
 };
 
 namespace detail {
+inline bool subnormal(float x) {
+  return x != 0.0f && std::fabs(x) < std::numeric_limits<float>::min();
+}
+
 inline float xorSign(float value, float signSource) {
   std::uint32_t a, b;
   std::memcpy(&a, &value, 4);
@@ -47,10 +61,39 @@ inline float xorSign(float value, float signSource) {
 }
 }  // namespace detail
 
+/// The watertight test carried out in double from the float ray and vertices (see the file's
+/// comment for when).
+inline bool intersectWatertightInDouble(const WatertightRay& r, const Triangle& tri, float tMin,
+                                        float tMax, float& tOut, float& uOut, float& vOut) {
+  const double dz = r.dir[r.kz];
+  const double sx = r.dir[r.kx] / dz, sy = r.dir[r.ky] / dz, sz = 1.0 / dz;
+  double a[3], b[3], c[3];
+  for (int k = 0; k < 3; ++k) {
+    a[k] = double(tri.v0[k]) - r.org[k];
+    b[k] = double(tri.v1[k]) - r.org[k];
+    c[k] = double(tri.v2[k]) - r.org[k];
+  }
+  const double ax = a[r.kx] - sx * a[r.kz], ay = a[r.ky] - sy * a[r.kz];
+  const double bx = b[r.kx] - sx * b[r.kz], by = b[r.ky] - sy * b[r.kz];
+  const double cx = c[r.kx] - sx * c[r.kz], cy = c[r.ky] - sy * c[r.kz];
+  const double u = cx * by - cy * bx, v = ax * cy - ay * cx, w = bx * ay - by * ax;
+  if ((u < 0.0 || v < 0.0 || w < 0.0) && (u > 0.0 || v > 0.0 || w > 0.0)) return false;
+  const double det = u + v + w;
+  if (!(det != 0.0)) return false;
+  const double t = sz * (u * a[r.kz] + v * b[r.kz] + w * c[r.kz]) / det;
+  const float tf = static_cast<float>(t);
+  if (!(tf >= tMin && tf <= tMax) || std::isinf(tf)) return false;
+  tOut = tf;
+  uOut = static_cast<float>(v / det);
+  vOut = static_cast<float>(w / det);
+  return true;
+}
+
 /// Watertight test. On a hit within [tMin, tMax] writes t and the barycentrics (u, v) of v1 and v2
 /// and returns true. NaN anywhere makes it a miss. Degenerate triangles are never hit.
 inline bool intersectWatertight(const WatertightRay& r, const Triangle& tri, float tMin, float tMax,
                                 float& tOut, float& uOut, float& vOut) {
+  if (r.inDouble) return intersectWatertightInDouble(r, tri, tMin, tMax, tOut, uOut, vOut);
   const Vec3 a = tri.v0 - r.org, b = tri.v1 - r.org, c = tri.v2 - r.org;
   const float ax = a[r.kx] - r.sx * a[r.kz], ay = a[r.ky] - r.sy * a[r.kz];
   const float bx = b[r.kx] - r.sx * b[r.kz], by = b[r.ky] - r.sy * b[r.kz];
@@ -71,6 +114,12 @@ inline bool intersectWatertight(const WatertightRay& r, const Triangle& tri, flo
 
   const float az = r.sz * a[r.kz], bz = r.sz * b[r.kz], cz = r.sz * c[r.kz];
   const float t = u * az + v * bz + w * cz;
+  // Subnormal values keep few digits: a det so small (a ray all but in the triangle's plane)
+  // that 1/det overflows and t·(1/det) is inf or NaN; z-distances that small (an origin within
+  // 2^-126 of a vertex along the ray) that t is noise.
+  if (std::fabs(det) < std::numeric_limits<float>::min() || detail::subnormal(az) ||
+      detail::subnormal(bz) || detail::subnormal(cz))
+    return intersectWatertightInDouble(r, tri, tMin, tMax, tOut, uOut, vOut);
   const float tScaled = detail::xorSign(t, det);
   const float absDet = std::fabs(det);
   if (!(tScaled >= tMin * absDet && tScaled <= tMax * absDet)) return false;
