@@ -26,9 +26,7 @@ bool finite(Vec3 v) {
 /// plane distance (split − o)·(1/d) would come out ±inf, or NaN for a ray starting on the plane,
 /// where the ray meets the plane at a finite t: such rays compute plane distances in double.
 bool hasSubnormalDirection(const Ray& ray) {
-  const auto subnormal = [](float d) {
-    return d != 0.0f && std::fabs(d) < std::numeric_limits<float>::min();
-  };
+  using detail::subnormal;
   return subnormal(ray.dir.x) || subnormal(ray.dir.y) || subnormal(ray.dir.z);
 }
 

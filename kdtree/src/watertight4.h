@@ -45,6 +45,7 @@ template <bool AnyHit>
 template <bool AnyHit>
 inline LaneHit intersectWatertight4(const WatertightRay& r, const Triangle* const tri[4],
                                     float tMin, float tMax) {
+  if (r.inDouble) return intersectOneByOne<AnyHit>(r, tri, tMin, tMax);
   Float4 a[3], b[3], c[3];
   const float org[3] = {r.org.x, r.org.y, r.org.z};
   for (int k = 0; k < 3; ++k) {
@@ -58,7 +59,6 @@ inline LaneHit intersectWatertight4(const WatertightRay& r, const Triangle* cons
   const Float4 u = cx * by - cy * bx, v = ax * cy - ay * cx, w = bx * ay - by * ax;
 
   LaneHit hit;
-  if (r.inDouble) return intersectOneByOne<AnyHit>(r, tri, tMin, tMax);
   const Int4 zero = (u == 0.0f) | (v == 0.0f) | (w == 0.0f);
   if (zero[0] | zero[1] | zero[2] | zero[3]) return intersectOneByOne<AnyHit>(r, tri, tMin, tMax);
   const Int4 outside =
@@ -80,11 +80,10 @@ inline LaneHit intersectWatertight4(const WatertightRay& r, const Triangle* cons
   const Int4 valid = facing & inRange;
   // Where the scalar test goes to double (a subnormal det or z-distance), so do the four; a
   // z-distance of exactly 0 goes too, so that one comparison of the least of the four values does.
-  const Int4 magnitude = Int4{} + 0x7FFFFFFF;
   const auto abs = [&](Float4 x) {
     Int4 bits;
     std::memcpy(&bits, &x, 16);
-    bits &= magnitude;
+    bits &= ~signBit;
     std::memcpy(&x, &bits, 16);
     return x;
   };

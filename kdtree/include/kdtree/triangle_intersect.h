@@ -5,8 +5,7 @@
 // zero it is recomputed in double precision, in which the products of floats are exact (the
 // paper's fallback). The paper's guarantee assumes that nothing underflows; where the float test
 // may have (a subnormal shear, determinant or z-distance), the whole test is done in double,
-// where products of floats never underflow. Möller & Trumbore
-// (1997) is kept for comparison.
+// where products of floats never underflow. Möller & Trumbore (1997) is kept for comparison.
 #pragma once
 
 #include <cmath>
@@ -39,10 +38,11 @@ struct WatertightRay {
     sx = ray.dir[kx] / ray.dir[kz];
     sy = ray.dir[ky] / ray.dir[kz];
     sz = 1.0f / ray.dir[kz];
-    const auto lost = [](float s, float d) {
-      return d != 0.0f && !(std::fabs(s) >= std::numeric_limits<float>::min());
-    };
-    inDouble = lost(sx, ray.dir[kx]) || lost(sy, ray.dir[ky]) || lost(sz, 1.0f) || std::isinf(sz);
+    // A shear factor is lost where it underflows (below the smallest normal float, or to 0 from a
+    // nonzero component), and sz also where 1/dz overflows.
+    const auto lost = [](float s) { return !(std::fabs(s) >= std::numeric_limits<float>::min()); };
+    inDouble = (ray.dir[kx] != 0.0f && lost(sx)) || (ray.dir[ky] != 0.0f && lost(sy)) || lost(sz) ||
+               std::isinf(sz);
   }
 };
 
