@@ -7,7 +7,6 @@
 #include "sweep_build.h"
 
 #include <algorithm>
-#include <thread>
 
 #include "clip.h"
 #include "events.h"
@@ -270,20 +269,18 @@ void SweepBuilder::cutEmpty(Arena& arena, const SweepNode& node, const SplitChoi
   if (out.nodes.size() > kMaxPayload) throw std::length_error("kd-tree: too many nodes");
 }
 
-/// Sorts in `threads` chunks at once and merges them: at a large sweep root this sort is the one
-/// step that is not split among subtrees.
-void parallelSort(Event* list, std::size_t n, int threads) {
-  const std::size_t chunks =
-      std::clamp<std::size_t>(threads, 1, std::max<std::size_t>(n / 65536, 1));
-  std::vector<std::size_t> cut(chunks + 1);
-  for (std::size_t c = 0; c <= chunks; ++c) cut[c] = n * c / chunks;
-  std::vector<std::thread> workers;
-  for (std::size_t c = 1; c < chunks; ++c)
-    workers.emplace_back([&, c] { std::sort(list + cut[c], list + cut[c + 1]); });
-  std::sort(list, list + cut[1]);
-  for (std::thread& w : workers) w.join();
-  for (std::size_t c = 1; c < chunks; ++c)
-    std::inplace_merge(list, list + cut[c], list + cut[c + 1]);
+/// Sorts in chunks on the build's threads and merges them: at a large sweep root this sort is the
+/// one step that is not split among subtrees. The keys are distinct, so the result is the one
+/// sorted order whatever the chunks.
+void parallelSort(const BuildContext& ctx, Event* list, std::size_t n) {
+  const int chunks = ctx.pool == nullptr
+                         ? 1
+                         : static_cast<int>(std::clamp<std::size_t>(
+                               ctx.threads, 1, std::max<std::size_t>(n / 65536, 1)));
+  parallelFor(ctx.pool, chunks, n,
+              [&](std::size_t begin, std::size_t end) { std::sort(list + begin, list + end); });
+  for (int c = 1; c < chunks; ++c)
+    std::inplace_merge(list, list + n * c / chunks, list + n * (c + 1) / chunks);
 }
 
 }  // namespace
@@ -310,7 +307,7 @@ void sweepBuild(const BuildContext& ctx, const Ref* refs, std::size_t n, const A
       for (std::size_t i = 0; i < n; ++i)
         root.size[a] +=
             writeEvents(list + root.size[a], static_cast<std::uint32_t>(i), refs[i].box, a);
-      parallelSort(list, root.size[a], ctx.pool ? ctx.threads : 1);
+      parallelSort(ctx, list, root.size[a]);
     }
     SweepBuilder(ctx, local).build(arena, root, depth, out);
   }
