@@ -42,7 +42,27 @@ struct Child {
   std::filesystem::path log;
 };
 
-Child spawn(const std::vector<std::string>& args, const std::filesystem::path& log) {
+/// The environment, with thread-leak reports turned off for a ThreadSanitizer build (other builds
+/// ignore TSAN_OPTIONS) where `abortsAtOnce`: a SIGINT that ends kdtrace outright does so with
+/// _exit from the signal handler, on purpose without joining threads, and TSan's exit code 66
+/// for a thread that had just finished would replace the 130 under test (seen once in CI).
+std::vector<std::string> childEnvironment(bool abortsAtOnce) {
+  std::vector<std::string> env;
+  std::string tsan = "TSAN_OPTIONS=report_thread_leaks=0";
+  for (char** e = environ; *e != nullptr; ++e) {
+    const std::string entry = *e;
+    if (abortsAtOnce && entry.rfind("TSAN_OPTIONS=", 0) == 0)
+      tsan = entry + ":report_thread_leaks=0";
+    else
+      env.push_back(entry);
+  }
+  if (abortsAtOnce) env.push_back(tsan);
+  return env;
+}
+
+Child spawn(const std::vector<std::string>& args, const std::filesystem::path& log,
+            bool abortsAtOnce) {
+  const std::vector<std::string> env = childEnvironment(abortsAtOnce);
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
   posix_spawn_file_actions_addopen(&actions, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
@@ -50,8 +70,11 @@ Child spawn(const std::vector<std::string>& args, const std::filesystem::path& l
   std::vector<char*> argv;
   for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
   argv.push_back(nullptr);
+  std::vector<char*> envp;
+  for (const std::string& e : env) envp.push_back(const_cast<char*>(e.c_str()));
+  envp.push_back(nullptr);
   Child child{-1, log};
-  if (posix_spawn(&child.pid, argv[0], &actions, nullptr, argv.data(), environ) != 0)
+  if (posix_spawn(&child.pid, argv[0], &actions, nullptr, argv.data(), envp.data()) != 0)
     child.pid = -1;
   posix_spawn_file_actions_destroy(&actions);
   return child;
@@ -120,7 +143,9 @@ using AfterFirstSignal = std::function<void(const Child&)>;
 /// code, which must come within a second of the first signal.
 int interruptRender(const TempDir& dir, bool savePartial, const AfterFirstSignal& after,
                     std::string& log) {
-  const Child child = spawn(slowRender(dir.path() / "out.png", savePartial), dir.path() / "log");
+  // Only a second signal (`after`) aborts at once; the first one's stop joins every thread.
+  const Child child =
+      spawn(slowRender(dir.path() / "out.png", savePartial), dir.path() / "log", after != nullptr);
   EXPECT_GT(child.pid, 0) << "cannot start " << KDTRACE_CLI;
   if (child.pid <= 0) return -1;
   EXPECT_TRUE(waitForRenderStart(child, std::chrono::seconds(60))) << readAll(child.log);
@@ -154,7 +179,7 @@ TEST(CliInterrupt, SigintWhileStartingWritesNothing) {
   // Before the render runs (libraries loading, scene loading, kd-tree build) nothing is written
   // yet, so the first SIGINT may end the process outright.
   TempDir dir(uniqueName("sigint-start"));
-  const Child child = spawn(slowRender(dir.path() / "out.png", true), dir.path() / "log");
+  const Child child = spawn(slowRender(dir.path() / "out.png", true), dir.path() / "log", true);
   ASSERT_GT(child.pid, 0);
   std::this_thread::sleep_for(std::chrono::milliseconds(100));
   kill(child.pid, SIGINT);
