@@ -11,8 +11,8 @@
 namespace kdt::detail {
 
 struct BuildOutput {
-  std::vector<std::uint64_t> nodes;
-  std::vector<std::uint32_t> indices;
+  NodeArray nodes;
+  LargeVector<std::uint32_t> indices;
   std::size_t peakBytes = 0;  ///< largest total of the build's tracked working memory
 };
 

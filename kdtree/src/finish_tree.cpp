@@ -16,10 +16,10 @@ bool isEmptyLeaf(std::uint64_t word) {
 }
 
 struct Finisher {
-  const std::vector<std::uint64_t>& in;
-  const std::vector<std::uint32_t>& indices;
+  const NodeArray& in;
+  const LargeVector<std::uint32_t>& indices;
   FinishedTree tree;
-  std::vector<std::uint32_t> placeOf;  ///< leaf-order place of each input triangle
+  LargeVector<std::uint32_t> placeOf;  ///< leaf-order place of each input triangle
 
   std::uint32_t here() const {
     if (tree.nodes.size() > kMaxPayload) throw std::length_error("kd-tree: too many nodes");
@@ -71,9 +71,9 @@ struct Finisher {
 
 }  // namespace
 
-FinishedTree finishTree(const std::vector<std::uint64_t>& nodes,
-                        const std::vector<std::uint32_t>& indices, std::size_t triangleCount) {
-  Finisher f{nodes, indices, {}, std::vector<std::uint32_t>(triangleCount, kUnplaced)};
+FinishedTree finishTree(const NodeArray& nodes, const LargeVector<std::uint32_t>& indices,
+                        std::size_t triangleCount) {
+  Finisher f{nodes, indices, {}, LargeVector<std::uint32_t>(triangleCount, kUnplaced)};
   f.tree.ids.reserve(triangleCount);
   if (!nodes.empty()) {
     f.tree.nodes.reserve(nodes.size() + indices.size() / 2 + 1);

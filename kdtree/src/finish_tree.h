@@ -13,18 +13,20 @@
 #include <cstdint>
 #include <vector>
 
+#include "kdtree/kdtree.h"
+
 namespace kdt::detail {
 
 struct FinishedTree {
-  std::vector<std::uint64_t> nodes;  ///< folded, with packed leaves (node.h)
-  std::vector<std::uint32_t> ids;    ///< input index of the triangle at each leaf-order place
+  NodeArray nodes;                 ///< folded, with packed leaves (node.h)
+  LargeVector<std::uint32_t> ids;  ///< input index of the triangle at each leaf-order place
 };
 
 /// The stored form of a tree built over `triangleCount` triangles, whose leaves hold offsets into
 /// `indices`. Triangles in no leaf (the degenerate ones) take the last places, in input order, so
 /// every id is kept. A function of the build's arrays alone, so it is the same for any build
 /// thread count. Throws std::length_error if the node array outgrows the 30-bit links.
-FinishedTree finishTree(const std::vector<std::uint64_t>& nodes,
-                        const std::vector<std::uint32_t>& indices, std::size_t triangleCount);
+FinishedTree finishTree(const NodeArray& nodes, const LargeVector<std::uint32_t>& indices,
+                        std::size_t triangleCount);
 
 }  // namespace kdt::detail

@@ -22,7 +22,7 @@ bool finite(Vec3 v) {
 /// cost of a ray through the root box (Wald & Havran eq. 2): every node weighted by the ratio of
 /// its surface area to the root's.
 struct TreeWalk {
-  const std::vector<std::uint64_t>& nodes;
+  const detail::NodeArray& nodes;
   const Config& config;
   double rootArea;
   Stats& stats;

@@ -3,7 +3,7 @@
 
 namespace kdt::detail {
 
-LeafTriangles gatherInLeafOrder(const std::vector<std::uint32_t>& ids,
+LeafTriangles gatherInLeafOrder(const LargeVector<std::uint32_t>& ids,
                                 const std::vector<Triangle>& triangles, TaskPool* pool,
                                 int threads) {
   // resize() writes nothing (NoInitAllocator), so each thread first touches the part it fills:

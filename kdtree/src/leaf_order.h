@@ -13,7 +13,7 @@ namespace kdt::detail {
 
 /// `triangles[ids[i]]` with its id at place i, copied by the caller's thread and those of `pool`
 /// (null for one thread), `threads` in all.
-LeafTriangles gatherInLeafOrder(const std::vector<std::uint32_t>& ids,
+LeafTriangles gatherInLeafOrder(const LargeVector<std::uint32_t>& ids,
                                 const std::vector<Triangle>& triangles, TaskPool* pool,
                                 int threads);
 

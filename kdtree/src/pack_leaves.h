@@ -7,13 +7,14 @@
 #include <cstdint>
 #include <vector>
 
+#include "kdtree/kdtree.h"
 #include "node.h"
 
 namespace kdt::detail {
 
 /// Calls visit(wordIndex) for each node of a packed array, in array (depth-first) order.
 template <typename Visit>
-void forEachPackedNode(const std::vector<std::uint64_t>& nodes, Visit visit) {
+void forEachPackedNode(const NodeArray& nodes, Visit visit) {
   for (std::size_t i = 0; i < nodes.size();) {
     const NodeView node{nodes[i]};
     visit(i);

@@ -6,7 +6,7 @@
 
 #include <algorithm>
 #include <cstddef>
-#include <memory>
+#include "kdtree/large_allocation.h"
 
 #include "memory_tracker.h"
 
@@ -17,9 +17,9 @@ template <typename T>
 class ScratchStack {
  public:
   ScratchStack(std::size_t capacity, MemoryTracker& memory)
-      : data_(std::allocator<T>().allocate(capacity)), capacity_(capacity), memory_(memory) {}
+      : data_(LargeAllocator<T>().allocate(capacity)), capacity_(capacity), memory_(memory) {}
   ~ScratchStack() {
-    std::allocator<T>().deallocate(data_, capacity_);
+    LargeAllocator<T>().deallocate(data_, capacity_);
     memory_.remove(reached_ * sizeof(T));
   }
   ScratchStack(const ScratchStack&) = delete;
@@ -46,9 +46,9 @@ class ScratchStack {
   /// Moves the `used` elements below the new room to a larger block.
   void grow(std::size_t used) {
     const std::size_t capacity = std::max(top, 2 * capacity_);
-    T* moved = std::allocator<T>().allocate(capacity);
+    T* moved = LargeAllocator<T>().allocate(capacity);
     std::copy_n(data_, used, moved);
-    std::allocator<T>().deallocate(data_, capacity_);
+    LargeAllocator<T>().deallocate(data_, capacity_);
     data_ = moved;
     capacity_ = capacity;
   }

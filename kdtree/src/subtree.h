@@ -28,8 +28,8 @@ inline constexpr std::size_t kParallelMinTriangles = 4096;
 inline constexpr std::size_t kJobsPerThread = 2;
 
 struct Subtree {
-  std::vector<std::uint64_t> nodes;
-  std::vector<std::uint32_t> indices;
+  NodeArray nodes;
+  LargeVector<std::uint32_t> indices;
 };
 
 struct BuildContext {

@@ -61,8 +61,8 @@ struct StackEntry {
 /// with a subnormal direction component. (The float widening bound then covers double's smaller
 /// rounding errors with room to spare.)
 template <bool AnyHit, TriangleTest Test, typename Real>
-Hit traverse(const std::vector<std::uint64_t>& nodes, const detail::LeafTriangles& tris,
-             const Aabb& bounds, const Ray& ray, float tMin, float tMax) {
+Hit traverse(const detail::NodeArray& nodes, const detail::LeafTriangles& tris, const Aabb& bounds,
+             const Ray& ray, float tMin, float tMax) {
   Hit hit;
   if (nodes.empty() || !finite(ray.org) || !finite(ray.dir) || !(tMin <= tMax)) return hit;
   if (ray.dir.x == 0.0f && ray.dir.y == 0.0f && ray.dir.z == 0.0f) return hit;
@@ -184,8 +184,8 @@ Hit traverse(const std::vector<std::uint64_t>& nodes, const detail::LeafTriangle
 }
 
 template <bool AnyHit, TriangleTest Test>
-Hit traverse(const std::vector<std::uint64_t>& nodes, const detail::LeafTriangles& tris,
-             const Aabb& bounds, const Ray& ray, float tMin, float tMax) {
+Hit traverse(const detail::NodeArray& nodes, const detail::LeafTriangles& tris, const Aabb& bounds,
+             const Ray& ray, float tMin, float tMax) {
   if (hasSubnormalDirection(ray))
     return traverse<AnyHit, Test, double>(nodes, tris, bounds, ray, tMin, tMax);
   return traverse<AnyHit, Test, float>(nodes, tris, bounds, ray, tMin, tMax);

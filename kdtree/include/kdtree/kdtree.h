@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "kdtree/geometry.h"
+#include "kdtree/large_allocation.h"
 #include "kdtree/triangle_intersect.h"
 
 namespace kdt {
@@ -78,12 +79,15 @@ struct LeafTriangle {
   std::uint32_t id;
 };
 
-/// std::allocator, except that an element constructed without arguments is left unwritten (an
+/// LargeAllocator, except that an element constructed without arguments is left unwritten (an
 /// aggregate of floats and an integer needs no constructor to exist), so that resize() touches no
 /// memory and the build's threads fill, and first touch, their own parts of the array at once:
 /// page faults are most of the cost of writing a fresh 40 MB array (docs/kdtree.md).
 template <typename T>
-struct NoInitAllocator : std::allocator<T> {
+struct NoInitAllocator : LargeAllocator<T> {
+  NoInitAllocator() = default;
+  template <typename U>
+  NoInitAllocator(const NoInitAllocator<U>&) noexcept {}
   template <typename U>
   struct rebind {
     using other = NoInitAllocator<U>;
@@ -97,6 +101,7 @@ struct NoInitAllocator : std::allocator<T> {
 };
 
 using LeafTriangles = std::vector<LeafTriangle, NoInitAllocator<LeafTriangle>>;
+using NodeArray = LargeVector<std::uint64_t>;
 }  // namespace detail
 
 /// Whether a triangle can never be hit: a non-finite coordinate or zero area (its edge vectors'
@@ -123,7 +128,7 @@ class KdTree {
   std::vector<Triangle> triangles() const;
   /// The node array: 8-byte nodes, each leaf followed by its entries (layout in
   /// kdtree/src/node.h), for tests that compare trees and for memory accounting.
-  const std::vector<std::uint64_t>& nodeWords() const { return nodes_; }
+  const detail::NodeArray& nodeWords() const { return nodes_; }
   /// The leaves' entries, which index the triangles in leaf order, leaf after leaf in depth-first
   /// order: O(N), for tests.
   std::vector<std::uint32_t> leafIndices() const;
@@ -132,7 +137,7 @@ class KdTree {
 
  private:
   struct Node;  // 8 bytes, defined in the build
-  std::vector<std::uint64_t> nodes_;
+  detail::NodeArray nodes_;
   detail::LeafTriangles triangles_;  // in leaf order (kdtree/src/leaf_order.h)
   Aabb bounds_;
   Config config_;
