@@ -149,15 +149,17 @@ Hit traverse(const detail::NodeArray& nodes, const detail::LeafTriangles& tris, 
         // Four at a time (watertight4.h), the last triangle filling the lanes left over: even a
         // leaf of one or two triangles measured no slower that way than with the scalar test.
         for (std::uint32_t i = 0; i < n; i += 4) {
-          const Triangle* group[4];
-          const detail::LeafTriangle* stored[4];
+          detail::Group group;
           for (std::uint32_t k = 0; k < 4; ++k) {
-            stored[k] = &tris[detail::leafEntry(leaf, std::min(i + k, n - 1))];
-            group[k] = &stored[k]->triangle;
+            const detail::LeafTriangle& stored =
+                tris[detail::leafEntry(leaf, std::min(i + k, n - 1))];
+            group.tri[k] = &stored.triangle;
+            group.id[k] = stored.id;
           }
-          const detail::LaneHit lane = detail::intersectWatertight4<AnyHit>(wr, group, tMin, best);
+          const detail::LaneHit lane =
+              detail::intersectWatertight4<AnyHit>(wr, group, tMin, best, hit.prim);
           if (lane.lane < 0) continue;
-          hit = {lane.t, lane.u, lane.v, stored[lane.lane]->id};
+          hit = {lane.t, lane.u, lane.v, group.id[lane.lane]};
           if constexpr (AnyHit) return hit;
           best = lane.t;
         }
@@ -166,6 +168,7 @@ Hit traverse(const detail::NodeArray& nodes, const detail::LeafTriangles& tris, 
           const detail::LeafTriangle& stored = tris[detail::leafEntry(leaf, i)];
           float t, u, v;
           if (!intersectMollerTrumbore(ray, stored.triangle, tMin, best, t, u, v)) continue;
+          if (!detail::precedes(t, stored.id, best, hit.prim)) continue;
           hit = {t, u, v, stored.id};
           if constexpr (AnyHit) return hit;
           best = t;

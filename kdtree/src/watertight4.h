@@ -24,28 +24,48 @@ struct LaneHit {
   float t = 0.0f, u = 0.0f, v = 0.0f;
 };
 
+/// Four triangles of a leaf with their ids; a short group repeats its last triangle.
+struct Group {
+  const Triangle* tri[4];
+  std::uint32_t id[4];
+};
+
+/// The order of closest hits: the least t, and among hits at the same t the least id. A total
+/// order, so the closest hit does not depend on the order in which triangles are tested: a tree
+/// and a brute-force loop agree even on coplanar overlapping faces (a box standing on a floor),
+/// where both are hit at the same float t.
+inline bool precedes(float t, std::uint32_t id, float bestT, std::uint32_t bestId) {
+  return t < bestT || (t == bestT && id < bestId);
+}
+
 /// The four triangles through the scalar test: the rare path, kept out of line so that the
 /// common one stays short.
 template <bool AnyHit>
-[[gnu::noinline, gnu::cold]] LaneHit intersectOneByOne(const WatertightRay& r,
-                                                       const Triangle* const tri[4], float tMin,
-                                                       float tMax) {
+[[gnu::noinline, gnu::cold]] LaneHit intersectOneByOne(const WatertightRay& r, const Group& g,
+                                                       float tMin, float tMax,
+                                                       std::uint32_t idAtTMax) {
   LaneHit hit;
+  float bestT = tMax;
+  std::uint32_t bestId = idAtTMax;
   for (int lane = 0; lane < 4; ++lane) {
     float t, u, v;
-    if (!intersectWatertight(r, *tri[lane], tMin, tMax, t, u, v)) continue;
-    if (hit.lane >= 0 && !(t < hit.t)) continue;
+    if (!intersectWatertight(r, *g.tri[lane], tMin, tMax, t, u, v)) continue;
+    if (!precedes(t, g.id[lane], bestT, bestId)) continue;
     hit = {lane, t, u, v};
     if constexpr (AnyHit) return hit;
+    bestT = t;
+    bestId = g.id[lane];
   }
   return hit;
 }
 
-/// Tests `tri[0..3]` (repeat one to fill lanes) against the ray with t in [tMin, tMax].
+/// Tests the group against the ray with t in [tMin, tMax]: the lane whose hit precedes every other
+/// lane's and (tMax, idAtTMax), the closest hit so far (AnyHit: any lane with a hit in range).
 template <bool AnyHit>
-inline LaneHit intersectWatertight4(const WatertightRay& r, const Triangle* const tri[4],
-                                    float tMin, float tMax) {
-  if (r.inDouble) return intersectOneByOne<AnyHit>(r, tri, tMin, tMax);
+inline LaneHit intersectWatertight4(const WatertightRay& r, const Group& g, float tMin, float tMax,
+                                    std::uint32_t idAtTMax) {
+  if (r.inDouble) return intersectOneByOne<AnyHit>(r, g, tMin, tMax, idAtTMax);
+  const Triangle* const* tri = g.tri;
   Float4 a[3], b[3], c[3];
   const float org[3] = {r.org.x, r.org.y, r.org.z};
   for (int k = 0; k < 3; ++k) {
@@ -60,26 +80,18 @@ inline LaneHit intersectWatertight4(const WatertightRay& r, const Triangle* cons
 
   LaneHit hit;
   const Int4 zero = (u == 0.0f) | (v == 0.0f) | (w == 0.0f);
-  if (zero[0] | zero[1] | zero[2] | zero[3]) return intersectOneByOne<AnyHit>(r, tri, tMin, tMax);
+  if (zero[0] | zero[1] | zero[2] | zero[3])
+    return intersectOneByOne<AnyHit>(r, g, tMin, tMax, idAtTMax);
   const Int4 outside =
       ((u < 0.0f) | (v < 0.0f) | (w < 0.0f)) & ((u > 0.0f) | (v > 0.0f) | (w > 0.0f));
   const Float4 det = u + v + w;
   const Float4 az = r.sz * a[r.kz], bz = r.sz * b[r.kz], cz = r.sz * c[r.kz];
   const Float4 t = u * az + v * bz + w * cz;
-  // xorSign(t, det) and |det| lane by lane, on the bit patterns.
-  Int4 tBits, detBits;
-  std::memcpy(&tBits, &t, 16);
-  std::memcpy(&detBits, &det, 16);
-  const Int4 signBit = Int4{} + static_cast<std::int32_t>(0x80000000u);
-  const Int4 scaledBits = tBits ^ (detBits & signBit), absDetBits = detBits & ~signBit;
-  Float4 tScaled, absDet;
-  std::memcpy(&tScaled, &scaledBits, 16);
-  std::memcpy(&absDet, &absDetBits, 16);
   const Int4 facing = ~outside & (det != 0.0f);
-  const Int4 inRange = (tScaled >= tMin * absDet) & (tScaled <= tMax * absDet);
-  const Int4 valid = facing & inRange;
+  if (!(facing[0] | facing[1] | facing[2] | facing[3])) return hit;
   // Where the scalar test goes to double (a subnormal det or z-distance), so do the four; a
   // z-distance of exactly 0 goes too, so that one comparison of the least of the four values does.
+  const Int4 signBit = Int4{} + static_cast<std::int32_t>(0x80000000u);
   const auto abs = [&](Float4 x) {
     Int4 bits;
     std::memcpy(&bits, &x, 16);
@@ -88,18 +100,23 @@ inline LaneHit intersectWatertight4(const WatertightRay& r, const Triangle* cons
     return x;
   };
   const auto least = [](Float4 x, Float4 y) { return x < y ? x : y; };
-  const Float4 smallest = least(least(absDet, abs(az)), least(abs(bz), abs(cz)));
+  const Float4 smallest = least(least(abs(det), abs(az)), least(abs(bz), abs(cz)));
   const Int4 subnormal = facing & (smallest < std::numeric_limits<float>::min());
-  const Int4 any = valid | subnormal;
-  if (!(any[0] | any[1] | any[2] | any[3])) return hit;
   if (subnormal[0] | subnormal[1] | subnormal[2] | subnormal[3])
-    return intersectOneByOne<AnyHit>(r, tri, tMin, tMax);
+    return intersectOneByOne<AnyHit>(r, g, tMin, tMax, idAtTMax);
+  // As in the scalar test, the range is checked on the quotient.
   const Float4 rcpDet = 1.0f / det;
   const Float4 tHit = t * rcpDet;
+  const Int4 valid = facing & (tHit >= tMin) & (tHit <= tMax);
+  if (!(valid[0] | valid[1] | valid[2] | valid[3])) return hit;
+  float bestT = tMax;
+  std::uint32_t bestId = idAtTMax;
   for (int lane = 0; lane < 4; ++lane) {
-    if (!valid[lane] || (hit.lane >= 0 && !(tHit[lane] < hit.t))) continue;
+    if (!valid[lane] || !precedes(tHit[lane], g.id[lane], bestT, bestId)) continue;
     hit = {lane, tHit[lane], v[lane] * rcpDet[lane], w[lane] * rcpDet[lane]};
     if constexpr (AnyHit) return hit;
+    bestT = tHit[lane];
+    bestId = g.id[lane];
   }
   return hit;
 }

@@ -2,9 +2,8 @@
 // force give the same picture.
 #include <gtest/gtest.h>
 
-#include <cstdlib>
+#include <cmath>
 
-#include "kdtrace/image_io.h"
 #include "kdtrace/render.h"
 #include "kdtrace/scene_geometry.h"
 #include "render_test_scene.h"
@@ -42,18 +41,19 @@ TEST(RenderAccelerator, KdTreeAndBruteForceRenderTheSameImage) {
   const SceneGeometry brute(scene, test::bruteForce());
   const SceneGeometry tree(scene, {});
   const Image a = render(scene, brute, settings).image, b = render(scene, tree, settings).image;
-  // A ray exactly through an edge shared by two triangles may be given either of them (both are
-  // correct closest hits), so compare the pictures, not the ids.
+  // Both report the least t, and the least id among hits at that t, so they agree bit for bit,
+  // even where the glass box's bottom face lies in the floor's plane.
   int differing = 0;
   for (std::size_t i = 0; i < a.rgb.size(); ++i) {
-    for (int c = 0; c < 3; ++c) {
-      const int d = std::abs(int(linearToSrgb8(a.rgb[i][c])) - int(linearToSrgb8(b.rgb[i][c])));
-      EXPECT_LE(d, 1) << "pixel " << i % 80 << "," << i / 80 << " channel " << c;
-      differing += d != 0;
-    }
-    EXPECT_FLOAT_EQ(a.depth[i], b.depth[i]) << "pixel " << i % 80 << "," << i / 80;
+    const bool same =
+        a.rgb[i] == b.rgb[i] && a.primId[i] == b.primId[i] &&
+        (a.depth[i] == b.depth[i] || (std::isinf(a.depth[i]) && std::isinf(b.depth[i])));
+    if (!same && ++differing <= 5)
+      ADD_FAILURE() << "pixel " << i % 80 << "," << i / 80 << ": brute force prim " << a.primId[i]
+                    << " red " << a.rgb[i].r << ", kd-tree prim " << b.primId[i] << " red "
+                    << b.rgb[i].r;
   }
-  EXPECT_LE(differing, 10);
+  EXPECT_EQ(differing, 0);
 }
 
 }  // namespace

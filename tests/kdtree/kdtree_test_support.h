@@ -53,7 +53,8 @@ class Reference {
       const bool found = test == TriangleTest::Watertight
                              ? intersectWatertight(wr, tris_[i], tMin, tMax, t, u, v)
                              : intersectMollerTrumbore(ray, tris_[i], tMin, tMax, t, u, v);
-      if (found) {
+      // At equal t the least id wins, as in the tree (watertight4.h, precedes).
+      if (found && !(hit.valid() && !(t < hit.t))) {
         tMax = t;
         hit = {t, u, v, i};
       }

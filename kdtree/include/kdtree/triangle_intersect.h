@@ -120,12 +120,13 @@ inline bool intersectWatertight(const WatertightRay& r, const Triangle& tri, flo
   if (std::fabs(det) < std::numeric_limits<float>::min() || detail::subnormal(az) ||
       detail::subnormal(bz) || detail::subnormal(cz))
     return intersectWatertightInDouble(r, tri, tMin, tMax, tOut, uOut, vOut);
-  const float tScaled = detail::xorSign(t, det);
-  const float absDet = std::fabs(det);
-  if (!(tScaled >= tMin * absDet && tScaled <= tMax * absDet)) return false;
-
+  // The range is checked on t itself, after the division: Woop et al.'s comparison of t·det with
+  // tMax·|det| before it rounds differently from the quotient, so it let through hits whose t lay
+  // an ulp outside [tMin, tMax], and a closest hit an ulp farther than another one.
   const float rcpDet = 1.0f / det;
-  tOut = t * rcpDet;
+  const float tHit = t * rcpDet;
+  if (!(tHit >= tMin && tHit <= tMax)) return false;
+  tOut = tHit;
   uOut = v * rcpDet;
   vOut = w * rcpDet;
   return true;
