@@ -41,8 +41,10 @@ struct Config {
   /// candidates per axis by min-max binning (Shevtsov, Soupikov & Kapustin 2007) instead of the
   /// exact sweep over every triangle's bounds, and need no sorted event lists. Binning only
   /// estimates the SAH, so it is kept to the large upper nodes, where the exact planes are dense
-  /// anyway; the default was measured in docs/kdtree.md (build time against SAH cost).
-  std::size_t binnedAbove = 256;
+  /// anyway. 64: on the 1M grid, one thread, the build took 1,258–1,268 ms against 1,336–1,368
+  /// at 256 for an SAH cost 0.7% higher, and rays traced within 1% (docs/kdtree.md); 32 and 16
+  /// built no faster.
+  std::size_t binnedAbove = 64;
   /// Bins per axis for binned nodes, clamped to 2..256. Shevtsov et al. use 32; on 1M triangles
   /// 64 gave a lower SAH cost in the same build time (docs/kdtree.md).
   int bins = 64;
