@@ -4,6 +4,7 @@
 // wrong way never culls the cell holding the hit. The cells' t-intervals only decide which nodes
 // are visited; the triangle tests themselves use the query's [tMin, closest t so far].
 #include <cmath>
+#include <cstdint>
 #include <limits>
 
 #include "kdtree/kdtree.h"
@@ -28,6 +29,13 @@ bool finite(Vec3 v) {
 bool hasSubnormalDirection(const Ray& ray) {
   using detail::subnormal;
   return subnormal(ray.dir.x) || subnormal(ray.dir.y) || subnormal(ray.dir.z);
+}
+
+/// Requests the cache line 64 bytes after `p`, which may lie past the end of the array: the
+/// address is computed as an integer, since a pointer there would be undefined behaviour, and a
+/// prefetch never faults.
+inline void prefetchNextLine(const void* p) {
+  __builtin_prefetch(reinterpret_cast<const void*>(reinterpret_cast<std::uintptr_t>(p) + 64));
 }
 
 /// Clips the ray to the box. Axes along which the ray does not move are tested by position, so
@@ -88,8 +96,11 @@ Hit traverse(const detail::NodeArray& nodes, const detail::LeafTriangles& tris, 
       const bool hasBelow = node.hasBelow(), hasAbove = node.hasAbove();
       const std::uint32_t below = index + 1, above = node.oneSided() ? below : node.aboveChild();
       // The child above is usually far away: fetching it early measured ~10% faster on random
-      // rays (docs/kdtree.md).
+      // rays, and the line after it too (where its own child below and its leaf entries
+      // continue) another 2–5% on random and 3–12% on shadow rays, at most 2% slower on primary
+      // ones (docs/kdtree.md).
       __builtin_prefetch(&nodes[above]);
+      prefetchNextLine(&nodes[above]);
       if (d == 0) {
         // Parallel to the plane: the ray stays on its side, or in the plane, where both sides
         // (and the planar triangles put on either) must be seen.
