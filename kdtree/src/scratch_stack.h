@@ -6,8 +6,8 @@
 
 #include <algorithm>
 #include <cstddef>
-#include "kdtree/large_allocation.h"
 
+#include "kdtree/large_allocation.h"
 #include "memory_tracker.h"
 
 namespace kdt::detail {

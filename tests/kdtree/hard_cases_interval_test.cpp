@@ -1,7 +1,7 @@
 // The reported t, as a float, is what the query's interval and the "closest" of closest hit are
-// about. The watertight test's cheap range check compares t·det with tMax·|det| before dividing,
-// and the rounding of the two sides can let through a hit whose t, once divided, lies an ulp
-// outside [tMin, tMax]: a brute-force loop that narrows tMax to each hit then kept a later
+// about. Until session 4 the watertight test checked the range by comparing t·det with tMax·|det|
+// before dividing, and the rounding of the two sides let through hits whose t, once divided, lay
+// an ulp outside [tMin, tMax]: a brute-force loop that narrows tMax to each hit then kept a later
 // triangle an ulp farther than an earlier one. Coplanar overlapping faces (a box standing on a
 // floor) turn that ulp into a different surface, and so into a different colour.
 #include <gtest/gtest.h>
@@ -35,7 +35,7 @@ TEST(HardCases, ReportedTLiesWithinTheQueryInterval) {
     const Hit near = tree.intersect(ray, 0.0f, below), far = tree.intersect(ray, above, kInf);
     const WatertightRay wr(ray);
     float t = 0, bu, bv;
-    const bool alone = intersectWatertight(wr, tree.triangles()[h.prim], 0.0f, below, t, bu, bv);
+    const bool alone = intersectWatertight(wr, tris[h.prim], 0.0f, below, t, bu, bv);
     if ((near.valid() && near.t > below) || (far.valid() && far.t < above) || alone) {
       if (++outside <= 5)
         ADD_FAILURE() << "hit at t " << h.t << " (prim " << h.prim << "): [0, " << below

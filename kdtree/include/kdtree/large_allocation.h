@@ -2,10 +2,10 @@
 // on Linux, blocks of 2 MiB and more are aligned to 2 MiB and marked for transparent huge pages
 // (madvise MADV_HUGEPAGE), elsewhere and below that size they come from operator new. Writing
 // fresh memory is page faults, about 10 µs per 4 KiB page on the machines measured, and a 1M
-// triangle build first touches about 85 MB: one fault per 2 MiB instead of per 4 KiB took a
-// one-thread build from 1.53 to 1.34 s and a two-thread one from 0.87 to 0.75 s (docs/kdtree.md).
-// Embree's allocator does the same. The system call stays in the .cpp file, so this header needs
-// the standard library only.
+// triangle build first touches about 85 MB: one fault per 2 MiB instead of per 4 KiB took the
+// first one-thread build in a process from 1.65–1.68 to 1.47–1.49 s, and later ones from
+// 1.52–1.62 to 1.38–1.43 s (docs/kdtree.md, session 4). Embree's allocator does the same. The
+// system call stays in the .cpp file, so this header needs the standard library only.
 #pragma once
 
 #include <cstddef>
