@@ -9,7 +9,6 @@
 #pragma once
 
 #include <cmath>
-#include <cstring>
 #include <limits>
 #include <utility>
 
@@ -49,15 +48,6 @@ struct WatertightRay {
 namespace detail {
 inline bool subnormal(float x) {
   return x != 0.0f && std::fabs(x) < std::numeric_limits<float>::min();
-}
-
-inline float xorSign(float value, float signSource) {
-  std::uint32_t a, b;
-  std::memcpy(&a, &value, 4);
-  std::memcpy(&b, &signSource, 4);
-  a ^= (b & 0x80000000u);
-  std::memcpy(&value, &a, 4);
-  return value;
 }
 }  // namespace detail
 
