@@ -21,12 +21,12 @@ class BruteForce final : public Accelerator {
   kdt::Hit intersect(const kdt::Ray& ray, float tMin, float tMax) const override {
     kdt::Hit hit;
     const kdt::WatertightRay wr(ray);
-    // At equal t the least id wins (not the last one tested): the kd-tree's order of closest
-    // hits, so that the two agree on coplanar overlapping faces too.
+    // The kd-tree's order of closest hits (at equal t the least id, not the last one tested), so
+    // that the two agree on coplanar overlapping faces too.
     for (std::uint32_t i = 0; i < triangles_.size(); ++i) {
       float t, u, v;
       if (!usable_[i] || !test(ray, wr, triangles_[i], tMin, tMax, t, u, v)) continue;
-      if (hit.valid() && !(t < hit.t)) continue;
+      if (!kdt::hitPrecedes(t, i, hit.t, hit.prim)) continue;
       tMax = t;
       hit = {t, u, v, i};
     }

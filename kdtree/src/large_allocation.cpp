@@ -11,13 +11,14 @@ namespace {
 
 constexpr std::size_t kHugePage = std::size_t{2} << 20;
 
-bool huge(std::size_t bytes) {
 #if defined(__linux__) && defined(MADV_HUGEPAGE)
-  return bytes >= kHugePage;
+constexpr bool kAdviseHugePages = true;
 #else
-  (void)bytes;
-  return false;
+constexpr bool kAdviseHugePages = false;
 #endif
+
+bool huge(std::size_t bytes) {
+  return kAdviseHugePages && bytes >= kHugePage;
 }
 
 }  // namespace

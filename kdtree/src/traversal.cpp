@@ -179,7 +179,7 @@ Hit traverse(const detail::NodeArray& nodes, const detail::LeafTriangles& tris, 
           const detail::LeafTriangle& stored = tris[detail::leafEntry(leaf, i)];
           float t, u, v;
           if (!intersectMollerTrumbore(ray, stored.triangle, tMin, best, t, u, v)) continue;
-          if (!detail::precedes(t, stored.id, best, hit.prim)) continue;
+          if (!hitPrecedes(t, stored.id, best, hit.prim)) continue;
           hit = {t, u, v, stored.id};
           if constexpr (AnyHit) return hit;
           best = t;

@@ -30,14 +30,6 @@ struct Group {
   std::uint32_t id[4];
 };
 
-/// The order of closest hits: the least t, and among hits at the same t the least id. A total
-/// order, so the closest hit does not depend on the order in which triangles are tested: a tree
-/// and a brute-force loop agree even on coplanar overlapping faces (a box standing on a floor),
-/// where both are hit at the same float t.
-inline bool precedes(float t, std::uint32_t id, float bestT, std::uint32_t bestId) {
-  return t < bestT || (t == bestT && id < bestId);
-}
-
 /// The four triangles through the scalar test: the rare path, kept out of line so that the
 /// common one stays short.
 template <bool AnyHit>
@@ -50,7 +42,7 @@ template <bool AnyHit>
   for (int lane = 0; lane < 4; ++lane) {
     float t, u, v;
     if (!intersectWatertight(r, *g.tri[lane], tMin, tMax, t, u, v)) continue;
-    if (!precedes(t, g.id[lane], bestT, bestId)) continue;
+    if (!hitPrecedes(t, g.id[lane], bestT, bestId)) continue;
     hit = {lane, t, u, v};
     if constexpr (AnyHit) return hit;
     bestT = t;
@@ -112,7 +104,7 @@ inline LaneHit intersectWatertight4(const WatertightRay& r, const Group& g, floa
   float bestT = tMax;
   std::uint32_t bestId = idAtTMax;
   for (int lane = 0; lane < 4; ++lane) {
-    if (!valid[lane] || !precedes(tHit[lane], g.id[lane], bestT, bestId)) continue;
+    if (!valid[lane] || !hitPrecedes(tHit[lane], g.id[lane], bestT, bestId)) continue;
     hit = {lane, tHit[lane], v[lane] * rcpDet[lane], w[lane] * rcpDet[lane]};
     if constexpr (AnyHit) return hit;
     bestT = tHit[lane];

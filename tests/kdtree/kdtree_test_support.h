@@ -53,8 +53,8 @@ class Reference {
       const bool found = test == TriangleTest::Watertight
                              ? intersectWatertight(wr, tris_[i], tMin, tMax, t, u, v)
                              : intersectMollerTrumbore(ray, tris_[i], tMin, tMax, t, u, v);
-      // At equal t the least id wins, as in the tree (watertight4.h, precedes).
-      if (found && !(hit.valid() && !(t < hit.t))) {
+      // The tree's order of closest hits (geometry.h, hitPrecedes).
+      if (found && hitPrecedes(t, i, hit.t, hit.prim)) {
         tMax = t;
         hit = {t, u, v, i};
       }

@@ -98,4 +98,12 @@ struct Hit {
   bool valid() const { return prim != kNoHit; }
 };
 
+/// The order of closest hits: a hit at t on triangle `id` precedes one at bestT on bestId if its t
+/// is less, or equal with a smaller id. A total order, so the closest hit does not depend on the
+/// order in which triangles are tested: the kd-tree and a brute-force loop agree even on coplanar
+/// overlapping faces (a box standing on a floor), where both are hit at the same float t.
+inline bool hitPrecedes(float t, std::uint32_t id, float bestT, std::uint32_t bestId) {
+  return t < bestT || (t == bestT && id < bestId);
+}
+
 }  // namespace kdt
