@@ -21,6 +21,8 @@ function(kdtrace_test_binary name dir)
 endfunction()
 
 kdtrace_test_binary(kdtree_tests kdtree kdtree)
+# Unit tests of the build's own pieces (the event sort) include its private headers.
+target_include_directories(kdtree_tests PRIVATE ${PROJECT_SOURCE_DIR}/kdtree/src)
 kdtrace_test_binary(engine_tests engine kdtrace_engine)
 kdtrace_test_binary(cli_tests cli kdtrace_engine)
 if(TARGET cli_tests)

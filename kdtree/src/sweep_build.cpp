@@ -9,6 +9,7 @@
 #include <algorithm>
 
 #include "clip.h"
+#include "event_sort.h"
 #include "events.h"
 #include "sah_sweep.h"
 #include "scratch_stack.h"
@@ -307,7 +308,15 @@ void sweepBuild(const BuildContext& ctx, const Ref* refs, std::size_t n, const A
       for (std::size_t i = 0; i < n; ++i)
         root.size[a] +=
             writeEvents(list + root.size[a], static_cast<std::uint32_t>(i), refs[i].box, a);
-      parallelSort(ctx, list, root.size[a]);
+      if (root.size[a] > kMergeSortMax) {
+        parallelSort(ctx, list, root.size[a]);
+        continue;
+      }
+      // The scratch room is popped at once: the next axis's list follows this one.
+      const std::size_t mark = arena.events.top;
+      const std::size_t scratch = arena.push(sortScratchSize(root.size[a]));
+      sortEvents(arena.events.at(root.begin[a]), root.size[a], arena.events.at(scratch));
+      arena.events.top = mark;
     }
     SweepBuilder(ctx, local).build(arena, root, depth, out);
   }
