@@ -77,9 +77,11 @@ void splitRef(const Ref& r, const Triangle& tri, const SplitChoice& s, const Aab
   } else if (lo >= s.pos) {
     right(r);
   } else {
-    const Aabb l = clipTriangleBounds(tri, leftBox), rr = clipTriangleBounds(tri, rightBox);
-    if (!l.empty()) left(Ref{l, r.tri});
-    if (!rr.empty()) right(Ref{rr, r.tri});
+    Aabb node = leftBox;
+    node.hi[s.axis] = rightBox.hi[s.axis];
+    const SplitBounds b = clipTriangleBoundsSplit(tri, node, s.axis, s.pos);
+    if (!b.left.empty()) left(Ref{b.left, r.tri});
+    if (!b.right.empty()) right(Ref{b.right, r.tri});
   }
 }
 

@@ -58,12 +58,10 @@ float roundUp(double d) {
   return double(f) < d ? nextUp(f) : f;
 }
 
-}  // namespace
-
-Aabb clipTriangleBounds(const Triangle& tri, const Aabb& box) {
-  Polygon buffers[2];
-  Polygon* cur = &buffers[0];
-  Polygon* next = &buffers[1];
+/// The triangle as a polygon, clipped to `box`: only the planes that cut the triangle's own bounds
+/// are clipped against (mostly one or two of the six), since one that leaves all three vertices
+/// inside would keep the polygon as it is. Returns the vertex count (0: nothing inside).
+int clipToBox(const Triangle& tri, const Aabb& box, Polygon*& cur, Polygon*& next) {
   const Vec3 vs[3] = {tri.v0, tri.v1, tri.v2};
   // Plain arrays: Vec3's operator[] is a chain of selects.
   float ownLo[3], ownHi[3];
@@ -75,8 +73,6 @@ Aabb clipTriangleBounds(const Triangle& tri, const Aabb& box) {
     ownHi[k] = std::max(a, std::max(b, c));
   }
   int n = 3;
-  // A plane that leaves all three vertices inside would keep the polygon as it is: only the planes
-  // that cut the triangle's own bounds are clipped against (mostly one or two of the six).
   for (int axis = 0; axis < 3 && n > 0; ++axis) {
     if (ownLo[axis] < boxLo[axis]) {
       n = clipPlane(*cur, n, *next, axis, boxLo[axis], 1.0);
@@ -87,9 +83,14 @@ Aabb clipTriangleBounds(const Triangle& tri, const Aabb& box) {
       std::swap(cur, next);
     }
   }
+  return n;
+}
+
+/// The polygon's bounds rounded outward to float and limited to `box`.
+Aabb boundsWithin(const Polygon& a, int n, const Aabb& box) {
   Aabb out;
   if (n == 0) return out;
-  const Polygon& a = *cur;
+  const float boxLo[3] = {box.lo.x, box.lo.y, box.lo.z}, boxHi[3] = {box.hi.x, box.hi.y, box.hi.z};
   float lo[3], hi[3];
   for (int k = 0; k < 3; ++k) {
     double l = a[0].v[k], h = a[0].v[k];
@@ -102,6 +103,34 @@ Aabb clipTriangleBounds(const Triangle& tri, const Aabb& box) {
   }
   out.lo = {lo[0], lo[1], lo[2]};
   out.hi = {hi[0], hi[1], hi[2]};
+  return out;
+}
+
+}  // namespace
+
+Aabb clipTriangleBounds(const Triangle& tri, const Aabb& box) {
+  Polygon buffers[2];
+  Polygon* cur = &buffers[0];
+  Polygon* next = &buffers[1];
+  const int n = clipToBox(tri, box, cur, next);
+  return boundsWithin(*cur, n, box);
+}
+
+SplitBounds clipTriangleBoundsSplit(const Triangle& tri, const Aabb& box, int axis, float pos) {
+  Polygon buffers[2];
+  Polygon* cur = &buffers[0];
+  Polygon* next = &buffers[1];
+  const int n = clipToBox(tri, box, cur, next);
+  SplitBounds out;
+  if (n == 0) return out;
+  Aabb leftBox = box, rightBox = box;
+  leftBox.hi[axis] = pos;
+  rightBox.lo[axis] = pos;
+  Polygon side;
+  const int nl = clipPlane(*cur, n, side, axis, pos, -1.0);
+  out.left = boundsWithin(side, nl, leftBox);
+  const int nr = clipPlane(*cur, n, side, axis, pos, 1.0);
+  out.right = boundsWithin(side, nr, rightBox);
   return out;
 }
 

@@ -12,4 +12,15 @@ namespace kdt::detail {
 /// can only make the result larger than the exact one, never lose a sliver of triangle.
 Aabb clipTriangleBounds(const Triangle& tri, const Aabb& box);
 
+struct SplitBounds {
+  Aabb left, right;
+};
+
+/// The bounds of the parts of `tri` inside the two children of `box` split at `pos` on `axis`: the
+/// polygon is clipped to `box` once for both and then cut by the split plane, where calling
+/// clipTriangleBounds with each child's box clips to the shared planes twice. The parts are the
+/// same; the planes come in another order, so a vertex's double may differ in its last bit, and
+/// both results are rounded outward alike.
+SplitBounds clipTriangleBoundsSplit(const Triangle& tri, const Aabb& box, int axis, float pos);
+
 }  // namespace kdt::detail

@@ -72,7 +72,7 @@ class SweepBuilder {
              SweepNode (&child)[2]) const;
   void classify(Arena& arena, const SweepNode& node, const SplitChoice& s, SweepNode& left,
                 SweepNode& right) const;
-  void clipStraddlers(Arena& arena, SweepNode (&child)[2]) const;
+  void clipStraddlers(Arena& arena, const SplitChoice& s, SweepNode (&child)[2]) const;
   void distribute(Arena& arena, const SweepNode& node, SweepNode (&child)[2]) const;
   void cutEmpty(Arena& arena, const SweepNode& node, const SplitChoice& s, int depth,
                 Subtree& out) const;
@@ -129,12 +129,16 @@ void SweepBuilder::classify(Arena& arena, const SweepNode& node, const SplitChoi
 
 /// Perfect splits: each straddling triangle's events in a child come from its clipped bounds.
 /// These few events are sorted on their own, each list ending in a sentinel above every event.
-void SweepBuilder::clipStraddlers(Arena& arena, SweepNode (&child)[2]) const {
+void SweepBuilder::clipStraddlers(Arena& arena, const SplitChoice& s, SweepNode (&child)[2]) const {
   Event buffer[2];
-  for (int c = 0; c < 2; ++c) {
-    for (EventList& f : arena.fresh[c]) f.clear();
-    for (std::uint32_t t : arena.straddlers) {
-      const Aabb b = clipTriangleBounds(local_.tris[t], child[c].box);
+  for (auto& lists : arena.fresh)
+    for (EventList& f : lists) f.clear();
+  Aabb box = child[0].box;
+  box.hi[s.axis] = child[1].box.hi[s.axis];
+  for (std::uint32_t t : arena.straddlers) {
+    const SplitBounds parts = clipTriangleBoundsSplit(local_.tris[t], box, s.axis, s.pos);
+    for (int c = 0; c < 2; ++c) {
+      const Aabb& b = c == 0 ? parts.left : parts.right;
       if (b.empty()) continue;
       ++child[c].count;
       // push_back, not a range insert: that called memcpy for one or two events.
@@ -144,6 +148,8 @@ void SweepBuilder::clipStraddlers(Arena& arena, SweepNode (&child)[2]) const {
         if (k == 2) arena.fresh[c][a].push_back(buffer[1]);
       }
     }
+  }
+  for (int c = 0; c < 2; ++c) {
     for (EventList& f : arena.fresh[c]) {
       std::sort(f.begin(), f.end());
       f.push_back(Event{});
@@ -192,7 +198,7 @@ void SweepBuilder::split(Arena& arena, const SweepNode& node, const SplitChoice&
   child[1].box = node.box;
   child[0].box.hi[s.axis] = s.pos;
   child[1].box.lo[s.axis] = s.pos;
-  clipStraddlers(arena, child);
+  clipStraddlers(arena, s, child);
   distribute(arena, node, child);
   // The flags are all kBoth again for the next split on this thread.
   const Event* onAxis = arena.events.at(0) + node.begin[s.axis];
@@ -288,6 +294,12 @@ void parallelSort(const BuildContext& ctx, Event* list, std::size_t n) {
 
 void sweepBuild(const BuildContext& ctx, const Ref* refs, std::size_t n, const Aabb& box, int depth,
                 Subtree& out) {
+  // An empty child of a binned split (a fifth of the sweep roots on the 1M grid) is an empty
+  // leaf: no copies, no arena.
+  if (n == 0) {
+    out.nodes.push_back(makeLeaf(0, static_cast<std::uint32_t>(out.indices.size())));
+    return;
+  }
   LocalTriangles local;
   local.id.resize(n);
   local.tris.resize(n);
