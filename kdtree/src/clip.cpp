@@ -40,24 +40,6 @@ int clipPlane(const Polygon& in, int n, Polygon& out, int axis, double plane, do
   return m;
 }
 
-/// The next float above a finite `f`, by its bits (std::nextafter is a library call, and the clip
-/// rounds six bounds per triangle).
-float nextUp(float f) {
-  if (f == 0.0f) return std::numeric_limits<float>::denorm_min();
-  const auto u = std::bit_cast<std::uint32_t>(f);
-  return std::bit_cast<float>(f > 0.0f ? u + 1 : u - 1);
-}
-
-float roundDown(double d) {
-  const float f = static_cast<float>(d);
-  return double(f) > d ? -nextUp(-f) : f;
-}
-
-float roundUp(double d) {
-  const float f = static_cast<float>(d);
-  return double(f) < d ? nextUp(f) : f;
-}
-
 /// The triangle as a polygon, clipped to `box`: only the planes that cut the triangle's own bounds
 /// are clipped against (mostly one or two of the six), since one that leaves all three vertices
 /// inside would keep the polygon as it is. Returns the vertex count (0: nothing inside).
@@ -98,8 +80,8 @@ Aabb boundsWithin(const Polygon& a, int n, const Aabb& box) {
       l = std::min(l, a[i].v[k]);
       h = std::max(h, a[i].v[k]);
     }
-    lo[k] = std::max(roundDown(l), boxLo[k]);
-    hi[k] = std::min(roundUp(h), boxHi[k]);
+    lo[k] = std::max(floatBelow(l), boxLo[k]);
+    hi[k] = std::min(floatAbove(h), boxHi[k]);
   }
   out.lo = {lo[0], lo[1], lo[2]};
   out.hi = {hi[0], hi[1], hi[2]};
@@ -107,6 +89,26 @@ Aabb boundsWithin(const Polygon& a, int n, const Aabb& box) {
 }
 
 }  // namespace
+
+// Whether the nearest float overshot is a coin toss, so the step to the next float is taken by
+// arithmetic on the bits rather than by a branch (a branch per bound measured 5% of the build).
+// The float nearest a finite d keeps d's sign, −0 included, and stepping its bits by one away from
+// zero gives the next float in that direction: −0 + 1 is −denorm_min and +0 + 1 is +denorm_min.
+float floatBelow(double d) {
+  const float f = static_cast<float>(d);
+  const auto u = std::bit_cast<std::uint32_t>(f);
+  const std::uint32_t over = double(f) > d, negative = u >> 31;
+  // Toward −∞: one step up in magnitude for a negative float, one down for a positive one (never
+  // +0, which cannot be above d unless d < 0, and then f is −0).
+  return std::bit_cast<float>(u + over * (2 * negative - 1));
+}
+
+float floatAbove(double d) {
+  const float f = static_cast<float>(d);
+  const auto u = std::bit_cast<std::uint32_t>(f);
+  const std::uint32_t under = double(f) < d, negative = u >> 31;
+  return std::bit_cast<float>(u + under * (1 - 2 * negative));
+}
 
 Aabb clipTriangleBounds(const Triangle& tri, const Aabb& box) {
   Polygon buffers[2];

@@ -12,6 +12,11 @@ namespace kdt::detail {
 /// can only make the result larger than the exact one, never lose a sliver of triangle.
 Aabb clipTriangleBounds(const Triangle& tri, const Aabb& box);
 
+/// The greatest float not above d, and the least float not below it, for finite d within the
+/// float range.
+float floatBelow(double d);
+float floatAbove(double d);
+
 struct SplitBounds {
   Aabb left, right;
 };

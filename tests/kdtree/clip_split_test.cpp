@@ -3,8 +3,11 @@
 // that child's box gives.
 #include <gtest/gtest.h>
 
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <random>
+#include <vector>
 
 #include "clip.h"
 
@@ -56,6 +59,45 @@ TEST(Clip, SplitPartsMatchClippingToEachChild) {
   // The planes come in another order, so a double may round the other way; the float bounds
   // almost never do.
   EXPECT_GE(exact, trials * 99 / 100) << exact << " of " << trials << " bit-identical";
+}
+
+/// The reference: the nearest float, stepped with std::nextafter while on the wrong side of d.
+float referenceBelow(double d) {
+  float f = static_cast<float>(d);
+  while (double(f) > d) f = std::nextafter(f, -INFINITY);
+  return f;
+}
+
+float referenceAbove(double d) {
+  float f = static_cast<float>(d);
+  while (double(f) < d) f = std::nextafter(f, INFINITY);
+  return f;
+}
+
+TEST(Clip, OutwardRoundingGivesTheNearestFloatOnEachSide) {
+  std::mt19937_64 rng(22);
+  std::vector<double> cases = {0.0,
+                               -0.0,
+                               1e-300,
+                               -1e-300,
+                               1e-40,
+                               -1e-40,
+                               1.0,
+                               -1.0,
+                               std::nextafter(1.0, 2.0),
+                               std::nextafter(-1.0, -2.0),
+                               3.0e38,
+                               -3.0e38};
+  std::uniform_real_distribution<double> mantissa(-1.0, 1.0);
+  for (int i = 0; i < 100000; ++i)
+    cases.push_back(std::ldexp(mantissa(rng), int(rng() % 200) - 150));
+  for (const double d : cases) {
+    const float below = floatBelow(d), above = floatAbove(d);
+    ASSERT_EQ(std::bit_cast<std::uint32_t>(below), std::bit_cast<std::uint32_t>(referenceBelow(d)))
+        << "d = " << d;
+    ASSERT_EQ(std::bit_cast<std::uint32_t>(above), std::bit_cast<std::uint32_t>(referenceAbove(d)))
+        << "d = " << d;
+  }
 }
 
 TEST(Clip, SplitPartsOfATriangleOutsideTheBoxAreEmpty) {
