@@ -101,30 +101,34 @@ void SweepBuilder::classify(Arena& arena, const SweepNode& node, const SplitChoi
   const std::uint32_t p = orderedBits(s.pos);
   const Event* onAxis = arena.events.at(0) + node.begin[s.axis];
   const std::size_t size = node.size[s.axis];
+  // Without branches: the events come in position order, but their types in no order the branch
+  // predictor can follow. The flags are kBoth (0) before, and each triangle gets kLeft (1) or
+  // kRight (2) from one of its events at most.
   for (std::size_t i = 0; i < size; ++i) {
     const Event e = onAxis[i];
-    std::uint8_t& f = flags[e.tri()];
-    switch (e.type()) {
-      case EventType::End:
-        if (e.posKey() <= p) f = kLeft;
-        break;
-      case EventType::Start:
-        if (e.posKey() >= p) f = kRight;
-        break;
-      case EventType::Planar:
-        f = (e.posKey() < p || (e.posKey() == p && s.planarLeft)) ? kLeft : kRight;
-        break;
-    }
+    const std::uint32_t k = e.posKey();
+    const EventType type = e.type();
+    const bool planar = type == EventType::Planar;
+    const bool planarLeft = k < p || (k == p && s.planarLeft);
+    const unsigned goesLeft = (type == EventType::End && k <= p) | (planar && planarLeft);
+    const unsigned goesRight = (type == EventType::Start && k >= p) | (planar && !planarLeft);
+    flags[e.tri()] |= static_cast<std::uint8_t>(goesLeft | (goesRight << 1));
   }
-  arena.straddlers.clear();
+  // One start or planar event per triangle; the list of straddlers written past its end unless
+  // the event's triangle straddles.
+  std::vector<std::uint32_t>& straddlers = arena.straddlers;
+  straddlers.resize(size);
+  std::size_t m = 0;
   for (std::size_t i = 0; i < size; ++i) {
     const Event e = onAxis[i];
-    if (e.type() == EventType::End) continue;
+    const bool counted = e.type() != EventType::End;
     const std::uint8_t f = flags[e.tri()];
-    left.count += f == kLeft;
-    right.count += f == kRight;
-    if (f == kBoth) arena.straddlers.push_back(e.tri());
+    left.count += counted & (f == kLeft);
+    right.count += counted & (f == kRight);
+    straddlers[m] = e.tri();
+    m += counted & (f == kBoth);
   }
+  straddlers.resize(m);
 }
 
 /// Perfect splits: each straddling triangle's events in a child come from its clipped bounds.
