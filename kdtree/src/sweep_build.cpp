@@ -33,9 +33,12 @@ struct SweepNode {
   std::size_t count = 0;  ///< triangles, i.e. start and planar events on any one axis
 };
 
-/// The event lists pushed per triangle at a sweep root: its own (up to 6) and its children's, which
-/// shrink down the path; the stack grows where this is not enough.
-constexpr std::size_t kEventRoomPerTriangle = 24;
+/// The event lists pushed per triangle at a sweep root: its own (up to 6), and at each split on the
+/// path room for both children's lists as long as the node's own (12 per triangle of the node,
+/// plus the straddlers' copies), so about 6 + 12·(1 + 1/2 + 1/4 …) in all; the stack grows where
+/// this is not enough. At 24 it grew (a copy of what it held) at nearly every sweep root of the
+/// 1M grid, 33,387 times copying 296 MB; at 48, 24 times copying 0.5 MB (docs/kdtree.md).
+constexpr std::size_t kEventRoomPerTriangle = 48;
 
 /// One job's working memory: the stack of event lists, the classification flags (all kBoth
 /// between splits) and the scratch lists of a split.
