@@ -4,10 +4,12 @@ namespace kdt::detail {
 
 BinCounts::BinCounts(const Aabb& box, const Config& config)
     : box_(box), bins_(std::clamp(config.bins, 2, kMaxBins)) {
+  origin_ = scale4_ = Float4{};
   for (int a = 0; a < 3; ++a) {
-    lo_[a] = box.lo[a];
-    scale_[a] = box.hi[a] > box.lo[a] ? float(bins_) / (box.hi[a] - box.lo[a]) : 0.0f;
+    origin_[a] = box.lo[a];
+    scale4_[a] = box.hi[a] > box.lo[a] ? float(bins_) / (box.hi[a] - box.lo[a]) : 0.0f;
   }
+  last_ = Int4{} + (bins_ - 1);
 }
 
 void BinCounts::merge(const BinCounts& other) {

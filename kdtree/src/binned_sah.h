@@ -32,9 +32,13 @@ class BinCounts {
   BinCounts(const Aabb& box, const Config& config);
 
   void add(const Aabb& b) {
+    // The six bins in two vector operations (GCC and Clang vector extensions): the conversions
+    // and clamps one at a time measured half of the binning's time.
+    const Float4 lo = {b.lo.x, b.lo.y, b.lo.z, 0.0f}, hi = {b.hi.x, b.hi.y, b.hi.z, 0.0f};
+    const Int4 s = bins4((lo - origin_) * scale4_), e = bins4((hi - origin_) * scale4_);
     for (int a = 0; a < 3; ++a) {
-      ++starts_[a][bin(a, b.lo[a])];
-      ++ends_[a][bin(a, b.hi[a])];
+      ++starts_[a][s[a]];
+      ++ends_[a][e[a]];
     }
   }
   /// Adds the counts of the same node's other triangles.
@@ -45,14 +49,21 @@ class BinCounts {
   SplitChoice best(std::size_t n, const Config& config) const;
 
  private:
-  int bin(int a, float x) const {
-    // The clamp also catches the float product rounding up to `bins` at the box's top.
-    return std::clamp(static_cast<int>((x - lo_[a]) * scale_[a]), 0, bins_ - 1);
+  using Float4 = float __attribute__((vector_size(16)));
+  using Int4 = std::int32_t __attribute__((vector_size(16)));
+
+  /// The bins of four scaled offsets; the clamp also catches a product rounding up to `bins` at
+  /// the box's top.
+  Int4 bins4(Float4 scaled) const {
+    Int4 i = __builtin_convertvector(scaled, Int4);
+    i = i < 0 ? Int4{} : i;
+    return i > last_ ? last_ : i;
   }
 
   Aabb box_;
   int bins_;
-  float lo_[3], scale_[3];
+  Float4 origin_, scale4_;  ///< per axis: the box's low corner and bins per unit length
+  Int4 last_;
   std::array<std::uint32_t, kMaxBins> starts_[3]{}, ends_[3]{};
 };
 
