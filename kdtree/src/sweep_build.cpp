@@ -58,6 +58,7 @@ class Arena {
   std::vector<std::uint8_t> flags;
   std::vector<std::uint32_t> straddlers;
   EventList fresh[2][3];  ///< the clipped straddlers' events, per child and axis
+  EventList sortScratch;  ///< sortEvents' room for the fresh lists
 
  private:
   MemoryTracker& memory_;
@@ -158,7 +159,8 @@ void SweepBuilder::clipStraddlers(Arena& arena, const SplitChoice& s, SweepNode 
   }
   for (int c = 0; c < 2; ++c) {
     for (EventList& f : arena.fresh[c]) {
-      std::sort(f.begin(), f.end());
+      arena.sortScratch.resize(std::max(arena.sortScratch.size(), sortScratchSize(f.size())));
+      sortEvents(f.data(), f.size(), arena.sortScratch.data());
       f.push_back(Event{});
       f.back().key = ~std::uint64_t{0};  // no event's: its position bits would be a NaN's
     }
