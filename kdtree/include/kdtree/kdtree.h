@@ -43,7 +43,7 @@ struct Config {
   /// estimates the SAH, so it is kept to the large upper nodes, where the exact planes are dense
   /// anyway. 64: on the 1M grid, one thread, the build took 1,258–1,268 ms against 1,336–1,368
   /// at 256 for an SAH cost 0.7% higher, and rays traced within 1% (docs/kdtree.md); 32 and 16
-  /// built no faster.
+  /// built no faster, nor did 32 once the sweep was cheaper (session 5).
   std::size_t binnedAbove = 64;
   /// Bins per axis for binned nodes, clamped to 2..256. Shevtsov et al. use 32; on 1M triangles
   /// 64 gave a lower SAH cost in the same build time (docs/kdtree.md).
