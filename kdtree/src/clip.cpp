@@ -4,7 +4,6 @@
 #include <array>
 #include <bit>
 #include <cstdint>
-#include <limits>
 #include <utility>
 
 namespace kdt::detail {
@@ -91,7 +90,7 @@ Aabb boundsWithin(const Polygon& a, int n, const Aabb& box) {
 }  // namespace
 
 // Whether the nearest float overshot is a coin toss, so the step to the next float is taken by
-// arithmetic on the bits rather than by a branch (a branch per bound measured 5% of the build).
+// arithmetic on the bits rather than by a branch (2% of the 1M build, docs/kdtree.md).
 // The float nearest a finite d keeps d's sign, −0 included, and stepping its bits by one away from
 // zero gives the next float in that direction: −0 + 1 is −denorm_min and +0 + 1 is +denorm_min.
 float floatBelow(double d) {

@@ -7,7 +7,8 @@
 
 namespace kdt::detail {
 
-/// The bounds of the part of `tri` inside `box` (empty if none). The polygon is clipped in double
+/// The bounds of the part of `tri` inside `box` (empty if none); the build clips with
+/// clipTriangleBoundsSplit, and the tests hold it to this. The polygon is clipped in double
 /// precision and its bounds are rounded outward to float, then limited to `box`, so that rounding
 /// can only make the result larger than the exact one, never lose a sliver of triangle.
 Aabb clipTriangleBounds(const Triangle& tri, const Aabb& box);

@@ -53,12 +53,17 @@ class Arena {
   Arena& operator=(const Arena&) = delete;
 
   std::size_t push(std::size_t n) { return events.push(n); }
+  /// sortEvents with this arena's scratch room.
+  void sort(Event* list, std::size_t n) {
+    if (sortScratch.size() < sortScratchSize(n)) sortScratch.resize(sortScratchSize(n));
+    sortEvents(list, n, sortScratch.data());
+  }
 
   ScratchStack<Event> events;
   std::vector<std::uint8_t> flags;
   std::vector<std::uint32_t> straddlers;
   EventList fresh[2][3];  ///< the clipped straddlers' events, per child and axis
-  EventList sortScratch;  ///< sortEvents' room for the fresh lists
+  EventList sortScratch;  ///< sortEvents' room
 
  private:
   MemoryTracker& memory_;
@@ -159,8 +164,7 @@ void SweepBuilder::clipStraddlers(Arena& arena, const SplitChoice& s, SweepNode 
   }
   for (int c = 0; c < 2; ++c) {
     for (EventList& f : arena.fresh[c]) {
-      arena.sortScratch.resize(std::max(arena.sortScratch.size(), sortScratchSize(f.size())));
-      sortEvents(f.data(), f.size(), arena.sortScratch.data());
+      arena.sort(f.data(), f.size());
       f.push_back(Event{});
       f.back().key = ~std::uint64_t{0};  // no event's: its position bits would be a NaN's
     }
@@ -329,15 +333,10 @@ void sweepBuild(const BuildContext& ctx, const Ref* refs, std::size_t n, const A
       for (std::size_t i = 0; i < n; ++i)
         root.size[a] +=
             writeEvents(list + root.size[a], static_cast<std::uint32_t>(i), refs[i].box, a);
-      if (root.size[a] > kMergeSortMax) {
+      if (root.size[a] > kMergeSortMax)
         parallelSort(ctx, list, root.size[a]);
-        continue;
-      }
-      // The scratch room is popped at once: the next axis's list follows this one.
-      const std::size_t mark = arena.events.top;
-      const std::size_t scratch = arena.push(sortScratchSize(root.size[a]));
-      sortEvents(arena.events.at(root.begin[a]), root.size[a], arena.events.at(scratch));
-      arena.events.top = mark;
+      else
+        arena.sort(list, root.size[a]);
     }
     SweepBuilder(ctx, local).build(arena, root, depth, out);
   }
