@@ -50,13 +50,13 @@ SplitChoice findBinnedSplit(const Ref* refs, std::size_t n, const Aabb& box, con
 
 std::pair<std::size_t, std::size_t> partitionRefs(Ref* refs, std::size_t n,
                                                   const std::vector<Triangle>& tris,
-                                                  const SplitChoice& s, const Aabb& leftBox,
-                                                  const Aabb& rightBox, Ref* right) {
+                                                  const SplitChoice& s, const Aabb& box,
+                                                  Ref* right) {
   std::size_t nl = 0, nr = 0;
   for (std::size_t i = 0; i < n; ++i) {
     const Ref r = refs[i];
     splitRef(
-        r, tris[r.tri], s, leftBox, rightBox, [&](const Ref& c) { refs[nl++] = c; },
+        r, tris[r.tri], s, box, [&](const Ref& c) { refs[nl++] = c; },
         [&](const Ref& c) { right[nr++] = c; });
   }
   return {nl, nr};

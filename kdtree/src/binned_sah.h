@@ -70,13 +70,14 @@ class BinCounts {
 /// The binned split of the `n` refs at `refs` in `box`: BinCounts::best over their bounds.
 SplitChoice findBinnedSplit(const Ref* refs, std::size_t n, const Aabb& box, const Config& config);
 
-/// Where the split `s` puts a triangle whose bounds in the node are `r`: a triangle whose bounds
-/// end at or below the plane goes left, one that starts at or above it right, one in the plane to
-/// the side `s` chose, and a straddler is clipped to each child's box (perfect splits) and goes
-/// where its clip is not empty. Calls left(ref) and right(ref) for the child refs it makes.
+/// Where the split `s` of the node whose box is `box` puts a triangle whose bounds in the node are
+/// `r`: a triangle whose bounds end at or below the plane goes left, one that starts at or above it
+/// right, one in the plane to the side `s` chose, and a straddler is clipped to each child's box
+/// (perfect splits) and goes where its clip is not empty. Calls left(ref) and right(ref) for the
+/// child refs it makes.
 template <typename Left, typename Right>
-void splitRef(const Ref& r, const Triangle& tri, const SplitChoice& s, const Aabb& leftBox,
-              const Aabb& rightBox, Left left, Right right) {
+void splitRef(const Ref& r, const Triangle& tri, const SplitChoice& s, const Aabb& box, Left left,
+              Right right) {
   const float lo = r.box.lo[s.axis], hi = r.box.hi[s.axis];
   if (lo == hi && lo == s.pos) {
     if (s.planarLeft)
@@ -88,9 +89,7 @@ void splitRef(const Ref& r, const Triangle& tri, const SplitChoice& s, const Aab
   } else if (lo >= s.pos) {
     right(r);
   } else {
-    Aabb node = leftBox;
-    node.hi[s.axis] = rightBox.hi[s.axis];
-    const SplitBounds b = clipTriangleBoundsSplit(tri, node, s.axis, s.pos);
+    const SplitBounds b = clipTriangleBoundsSplit(tri, box, s.axis, s.pos);
     if (!b.left.empty()) left(Ref{b.left, r.tri});
     if (!b.right.empty()) right(Ref{b.right, r.tri});
   }
@@ -101,7 +100,7 @@ void splitRef(const Ref& r, const Triangle& tri, const SplitChoice& s, const Aab
 /// before it is read), the right child's at `right` (room for `n`). Returns the two counts.
 std::pair<std::size_t, std::size_t> partitionRefs(Ref* refs, std::size_t n,
                                                   const std::vector<Triangle>& tris,
-                                                  const SplitChoice& s, const Aabb& leftBox,
-                                                  const Aabb& rightBox, Ref* right);
+                                                  const SplitChoice& s, const Aabb& box,
+                                                  Ref* right);
 
 }  // namespace kdt::detail

@@ -42,8 +42,8 @@ bool worthSplitting(const BuildContext& ctx, const SplitChoice& s, std::size_t n
 }
 
 /// Makes the split `s` of a node of `n` triangles in `box`, whose left child's refs
-/// `partition(leftBox, rightBox, right)` writes at `leftBegin` in `stack` and its right child's at
-/// `right` (room for `n`), returning the two counts; then builds both children.
+/// `partition(right)` writes at `leftBegin` in `stack` and its right child's at `right` (room for
+/// `n`), returning the two counts; then builds both children.
 template <typename Partition>
 void splitNode(const BuildContext& ctx, RefStack& stack, std::size_t leftBegin, std::size_t n,
                const Aabb& box, const SplitChoice& s, int depth, Subtree& out,
@@ -62,7 +62,7 @@ void splitNode(const BuildContext& ctx, RefStack& stack, std::size_t leftBegin, 
   const std::size_t rightBegin = rightStack.push(n);
   // Plain variables, not a structured binding: Clang 14 (Debian 12's, used by the fuzz build)
   // cannot capture bindings in the lambdas below.
-  const auto counts = partition(leftBox, rightBox, rightStack.at(rightBegin));
+  const auto counts = partition(rightStack.at(rightBegin));
   const std::size_t nl = counts.first, nr = counts.second;
   rightStack.top = rightBegin + nr;
 
@@ -87,9 +87,7 @@ void buildBinned(const BuildContext& ctx, RefStack& stack, std::size_t begin, st
   }
   // The left child's refs overwrite the node's (partitionRefs).
   splitNode(ctx, stack, begin, n, box, s, depth, out,
-            [&](const Aabb& leftBox, const Aabb& rightBox, Ref* right) {
-              return partitionRefs(stack.at(begin), n, ctx.tris, s, leftBox, rightBox, right);
-            });
+            [&](Ref* right) { return partitionRefs(stack.at(begin), n, ctx.tris, s, box, right); });
 }
 
 /// Builds the whole tree of the `n` usable triangles, whose box is `box`: the root straight from
@@ -105,9 +103,7 @@ void buildRoot(const BuildContext& ctx, const RootInput& in, RefStack& stack, st
     return;
   }
   splitNode(ctx, stack, begin, n, box, s, 0, out,
-            [&](const Aabb& leftBox, const Aabb& rightBox, Ref* right) {
-              return partitionRoot(in, s, leftBox, rightBox, stack.at(begin), right);
-            });
+            [&](Ref* right) { return partitionRoot(in, s, box, stack.at(begin), right); });
 }
 
 }  // namespace

@@ -51,14 +51,13 @@ void writeRootRefs(const RootInput& in, Ref* out) {
 }
 
 std::pair<std::size_t, std::size_t> partitionRoot(const RootInput& in, const SplitChoice& s,
-                                                  const Aabb& leftBox, const Aabb& rightBox,
-                                                  Ref* left, Ref* right) {
+                                                  const Aabb& box, Ref* left, Ref* right) {
   const std::size_t parts = std::size_t(in.parts);
   if (parts == 1) {
     std::size_t l = 0, r = 0;
     forEachRootRef(in, 0, [&](const Ref& ref) {
       splitRef(
-          ref, in.tris[ref.tri], s, leftBox, rightBox, [&](const Ref& c) { left[l++] = c; },
+          ref, in.tris[ref.tri], s, box, [&](const Ref& c) { left[l++] = c; },
           [&](const Ref& c) { right[r++] = c; });
     });
     return {l, r};
@@ -68,7 +67,7 @@ std::pair<std::size_t, std::size_t> partitionRoot(const RootInput& in, const Spl
   forEachPiece(in, [&](std::size_t k) {
     forEachRootRef(in, k, [&](const Ref& r) {
       splitRef(
-          r, in.tris[r.tri], s, leftBox, rightBox, [&](const Ref&) { ++nl[k + 1]; },
+          r, in.tris[r.tri], s, box, [&](const Ref&) { ++nl[k + 1]; },
           [&](const Ref&) { ++nr[k + 1]; });
     });
   });
@@ -80,7 +79,7 @@ std::pair<std::size_t, std::size_t> partitionRoot(const RootInput& in, const Spl
     std::size_t l = nl[k], r = nr[k];
     forEachRootRef(in, k, [&](const Ref& ref) {
       splitRef(
-          ref, in.tris[ref.tri], s, leftBox, rightBox, [&](const Ref& c) { left[l++] = c; },
+          ref, in.tris[ref.tri], s, box, [&](const Ref& c) { left[l++] = c; },
           [&](const Ref& c) { right[r++] = c; });
     });
   });

@@ -34,7 +34,6 @@ void writeRootRefs(const RootInput& in, Ref* out);
 /// and the right child's at `right`, each in input order and with room for every usable
 /// triangle. Returns the two counts.
 std::pair<std::size_t, std::size_t> partitionRoot(const RootInput& in, const SplitChoice& s,
-                                                  const Aabb& leftBox, const Aabb& rightBox,
-                                                  Ref* left, Ref* right);
+                                                  const Aabb& box, Ref* left, Ref* right);
 
 }  // namespace kdt::detail

@@ -81,7 +81,8 @@ class SweepBuilder {
              SweepNode (&child)[2]) const;
   void classify(Arena& arena, const SweepNode& node, const SplitChoice& s, SweepNode& left,
                 SweepNode& right) const;
-  void clipStraddlers(Arena& arena, const SplitChoice& s, SweepNode (&child)[2]) const;
+  void clipStraddlers(Arena& arena, const SweepNode& node, const SplitChoice& s,
+                      SweepNode (&child)[2]) const;
   void distribute(Arena& arena, const SweepNode& node, SweepNode (&child)[2]) const;
   void cutEmpty(Arena& arena, const SweepNode& node, const SplitChoice& s, int depth,
                 Subtree& out) const;
@@ -142,14 +143,13 @@ void SweepBuilder::classify(Arena& arena, const SweepNode& node, const SplitChoi
 
 /// Perfect splits: each straddling triangle's events in a child come from its clipped bounds.
 /// These few events are sorted on their own, each list ending in a sentinel above every event.
-void SweepBuilder::clipStraddlers(Arena& arena, const SplitChoice& s, SweepNode (&child)[2]) const {
+void SweepBuilder::clipStraddlers(Arena& arena, const SweepNode& node, const SplitChoice& s,
+                                  SweepNode (&child)[2]) const {
   Event buffer[2];
   for (auto& lists : arena.fresh)
     for (EventList& f : lists) f.clear();
-  Aabb box = child[0].box;
-  box.hi[s.axis] = child[1].box.hi[s.axis];
   for (std::uint32_t t : arena.straddlers) {
-    const SplitBounds parts = clipTriangleBoundsSplit(local_.tris[t], box, s.axis, s.pos);
+    const SplitBounds parts = clipTriangleBoundsSplit(local_.tris[t], node.box, s.axis, s.pos);
     for (int c = 0; c < 2; ++c) {
       const Aabb& b = c == 0 ? parts.left : parts.right;
       if (b.empty()) continue;
@@ -211,7 +211,7 @@ void SweepBuilder::split(Arena& arena, const SweepNode& node, const SplitChoice&
   child[1].box = node.box;
   child[0].box.hi[s.axis] = s.pos;
   child[1].box.lo[s.axis] = s.pos;
-  clipStraddlers(arena, s, child);
+  clipStraddlers(arena, node, s, child);
   distribute(arena, node, child);
   // The flags are all kBoth again for the next split on this thread.
   const Event* onAxis = arena.events.at(0) + node.begin[s.axis];
