@@ -4,6 +4,7 @@
 #include <array>
 #include <bit>
 #include <cstdint>
+#include <limits>
 #include <utility>
 
 namespace kdt::detail {
@@ -15,6 +16,8 @@ struct DVec {
 
 // A triangle clipped by six planes has at most 3 + 6 vertices.
 using Polygon = std::array<DVec, 9>;
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
 
 /// Keeps the part of `in` on the side `sign`·(p[axis] - plane) >= 0; points on the plane stay.
 /// Each edge runs from the previous vertex to the current one, so the output is the usual
@@ -67,24 +70,41 @@ int clipToBox(const Triangle& tri, const Aabb& box, Polygon*& cur, Polygon*& nex
   return n;
 }
 
+/// The bounds of points in double, gathered one point at a time.
+struct Bounds {
+  double lo[3] = {kInf, kInf, kInf}, hi[3] = {-kInf, -kInf, -kInf};
+  bool any = false;
+
+  void add(const DVec& p) {
+    any = true;
+    for (int k = 0; k < 3; ++k) {
+      lo[k] = std::min(lo[k], p.v[k]);
+      hi[k] = std::max(hi[k], p.v[k]);
+    }
+  }
+  /// Rounded outward to float, so that rounding only makes them larger, and limited to `box`;
+  /// empty for no point.
+  Aabb within(const Aabb& box) const {
+    Aabb out;
+    if (!any) return out;
+    const float boxLo[3] = {box.lo.x, box.lo.y, box.lo.z};
+    const float boxHi[3] = {box.hi.x, box.hi.y, box.hi.z};
+    float l[3], h[3];
+    for (int k = 0; k < 3; ++k) {
+      l[k] = std::max(floatBelow(lo[k]), boxLo[k]);
+      h[k] = std::min(floatAbove(hi[k]), boxHi[k]);
+    }
+    out.lo = {l[0], l[1], l[2]};
+    out.hi = {h[0], h[1], h[2]};
+    return out;
+  }
+};
+
 /// The polygon's bounds rounded outward to float and limited to `box`.
 Aabb boundsWithin(const Polygon& a, int n, const Aabb& box) {
-  Aabb out;
-  if (n == 0) return out;
-  const float boxLo[3] = {box.lo.x, box.lo.y, box.lo.z}, boxHi[3] = {box.hi.x, box.hi.y, box.hi.z};
-  float lo[3], hi[3];
-  for (int k = 0; k < 3; ++k) {
-    double l = a[0].v[k], h = a[0].v[k];
-    for (int i = 1; i < n; ++i) {
-      l = std::min(l, a[i].v[k]);
-      h = std::max(h, a[i].v[k]);
-    }
-    lo[k] = std::max(floatBelow(l), boxLo[k]);
-    hi[k] = std::min(floatAbove(h), boxHi[k]);
-  }
-  out.lo = {lo[0], lo[1], lo[2]};
-  out.hi = {hi[0], hi[1], hi[2]};
-  return out;
+  Bounds b;
+  for (int i = 0; i < n; ++i) b.add(a[i]);
+  return b.within(box);
 }
 
 }  // namespace
@@ -124,14 +144,35 @@ SplitBounds clipTriangleBoundsSplit(const Triangle& tri, const Aabb& box, int ax
   const int n = clipToBox(tri, box, cur, next);
   SplitBounds out;
   if (n == 0) return out;
+  // Both sides in one pass over the polygon's edges, each crossing point computed once for both:
+  // the points, and the order in which they are met, are those of clipping each side with
+  // clipPlane (its signed distances for the side below are the negated ones, and negation is
+  // exact), so the bounds are the same bits.
+  Bounds side[2];
+  const Polygon& p = *cur;
+  const double plane = pos;
+  double da = p[n - 1].v[axis] - plane;
+  for (int i = 0; i < n; ++i) {
+    const DVec& a = p[i == 0 ? n - 1 : i - 1];
+    const DVec& b = p[i];
+    const double db = b.v[axis] - plane;
+    if ((da < 0 && db > 0) || (da > 0 && db < 0)) {
+      const double s = da / (da - db);
+      DVec c;
+      for (int k = 0; k < 3; ++k) c.v[k] = a.v[k] + s * (b.v[k] - a.v[k]);
+      c.v[axis] = plane;
+      side[0].add(c);
+      side[1].add(c);
+    }
+    if (db <= 0) side[0].add(b);
+    if (db >= 0) side[1].add(b);
+    da = db;
+  }
   Aabb leftBox = box, rightBox = box;
   leftBox.hi[axis] = pos;
   rightBox.lo[axis] = pos;
-  Polygon side;
-  const int nl = clipPlane(*cur, n, side, axis, pos, -1.0);
-  out.left = boundsWithin(side, nl, leftBox);
-  const int nr = clipPlane(*cur, n, side, axis, pos, 1.0);
-  out.right = boundsWithin(side, nr, rightBox);
+  out.left = side[0].within(leftBox);
+  out.right = side[1].within(rightBox);
   return out;
 }
 
