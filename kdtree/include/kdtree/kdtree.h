@@ -23,10 +23,12 @@ struct Config {
   /// 1 : 80; both give trees that keep splitting the cells around mesh vertices to the depth
   /// limit (8.6 nodes and 5.7 leaf references per triangle on 15 bunnies). Here a node visit is
   /// mostly a cache miss and a leaf's triangles are tested four at a time, so a triangle test is
-  /// the cheaper of the two: 5 : 1 traced random and shadow rays 0–15% faster than 3 : 1 on the
-  /// bunny and the 1M grid, primary rays within 5%, and built 18% faster in 52 instead of 57
-  /// bytes per triangle (docs/kdtree.md).
-  float traversalCost = 5.0f;
+  /// the cheaper of the two. 5 : 1 traced random and shadow rays 0–15% faster than 3 : 1 on the
+  /// bunny and the 1M grid. 6 : 1 against 5 : 1: the 1M grid builds 9% faster and traces all
+  /// three kinds of rays 1–4% faster; the bunny and smaller meshes trace primary rays 1–5%
+  /// slower, random and shadow rays within 1%. 7 : 1 costs primary rays up to 9%
+  /// (docs/kdtree.md).
+  float traversalCost = 6.0f;
   float intersectionCost = 1.0f;
   /// Bonus for a split with an empty side (Wald & Havran's λ = 1 − emptyBonus, pbrt-v3's
   /// emptyBonus), scaled by the fraction of the node's extent the empty side takes, so that thin
