@@ -20,6 +20,7 @@ struct Finisher {
   const LargeVector<std::uint32_t>& indices;
   FinishedTree tree;
   LargeVector<std::uint32_t> placeOf;  ///< leaf-order place of each input triangle
+  std::uint32_t placed = 0;            ///< triangles placed so far; tree.ids has room for all
 
   std::uint32_t here() const {
     if (tree.nodes.size() > kMaxPayload) throw std::length_error("kd-tree: too many nodes");
@@ -57,15 +58,23 @@ struct Finisher {
     const std::size_t at = here();
     tree.nodes.resize(at + leafWordCount(count), 0);
     tree.nodes[at] = makeLeaf(count, 0);
+    // Without a branch: whether a triangle is met for the first time is a coin toss (each is in
+    // about two leaves), so every entry writes its id at the next free place, and only a first
+    // meeting moves that place on.
+    std::uint32_t* ids = tree.ids.data();
+    std::uint32_t next = placed;
     for (std::uint32_t k = 0; k < count; ++k) {
       const std::uint32_t id = indices[node.indexOffset() + k];
-      std::uint32_t& place = placeOf[id];
-      if (place == kUnplaced) {
-        place = static_cast<std::uint32_t>(tree.ids.size());
-        tree.ids.push_back(id);
-      }
+      const std::uint32_t known = placeOf[id];
+      // All ones at a first meeting; GCC 12 compiles a plain select here to a branch.
+      const std::uint32_t first = 0u - static_cast<std::uint32_t>(known == kUnplaced);
+      const std::uint32_t place = (next & first) | (known & ~first);
+      placeOf[id] = place;
+      ids[next] = id;
+      next += first & 1u;
       setLeafEntry(tree.nodes.data() + at, k, place);
     }
+    placed = next;
   }
 };
 
@@ -74,13 +83,16 @@ struct Finisher {
 FinishedTree finishTree(const NodeArray& nodes, const LargeVector<std::uint32_t>& indices,
                         std::size_t triangleCount) {
   Finisher f{nodes, indices, {}, LargeVector<std::uint32_t>(triangleCount, kUnplaced)};
-  f.tree.ids.reserve(triangleCount);
+  // One more than the triangles: a leaf's last entry writes its id one place ahead of the last
+  // triangle placed.
+  f.tree.ids.resize(triangleCount + 1);
   if (!nodes.empty()) {
     f.tree.nodes.reserve(nodes.size() + indices.size() / 2 + 1);
     f.emit(0);
   }
   for (std::uint32_t id = 0; id < triangleCount; ++id)
-    if (f.placeOf[id] == kUnplaced) f.tree.ids.push_back(id);
+    if (f.placeOf[id] == kUnplaced) f.tree.ids[f.placed++] = id;
+  f.tree.ids.resize(triangleCount);
   return std::move(f.tree);
 }
 
