@@ -18,8 +18,9 @@ struct BuildOutput {
 
 /// Builds over the triangles for which `usable` is true (the others are left out of every leaf), on
 /// `threads` threads: the caller's and those of `pool` (null for one thread).
-BuildOutput buildSah(const std::vector<Triangle>& triangles, const std::vector<bool>& usable,
-                     const Aabb& bounds, const Config& config, TaskPool* pool, int threads);
+BuildOutput buildSah(const std::vector<Triangle>& triangles,
+                     const std::vector<std::uint8_t>& usable, const Aabb& bounds,
+                     const Config& config, TaskPool* pool, int threads);
 
 /// The build's thread count: config.threads, or all hardware threads where it is 0.
 int buildThreads(const Config& config);

@@ -119,8 +119,9 @@ int buildThreads(const Config& config) {
                             : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
 }
 
-BuildOutput buildSah(const std::vector<Triangle>& triangles, const std::vector<bool>& usable,
-                     const Aabb& bounds, const Config& config, TaskPool* pool, int threads) {
+BuildOutput buildSah(const std::vector<Triangle>& triangles,
+                     const std::vector<std::uint8_t>& usable, const Aabb& bounds,
+                     const Config& config, TaskPool* pool, int threads) {
   if (triangles.size() >= (std::size_t{1} << 30))
     throw std::length_error("kd-tree: more than 2^30 triangles");
   MemoryTracker memory;

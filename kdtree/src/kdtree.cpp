@@ -62,6 +62,28 @@ struct TreeWalk {
   }
 };
 
+/// Which triangles the build can use (isDegenerate), and their bounds, on all build threads: one
+/// piece of the input each, the pieces' boxes joined in input order, so that of equal minima (−0
+/// and +0) the box keeps the first, as one pass would. A serial part of the build otherwise.
+std::vector<std::uint8_t> screen(const std::vector<Triangle>& triangles, detail::TaskPool* pool,
+                                 int threads, Aabb& bounds) {
+  std::vector<std::uint8_t> usable(triangles.size());
+  const int parts = pool != nullptr ? threads : 1;
+  std::vector<Aabb> boxes(static_cast<std::size_t>(parts));
+  detail::parallelFor(pool, parts, boxes.size(), [&](std::size_t first, std::size_t last) {
+    for (std::size_t k = first; k < last; ++k) {
+      const std::size_t begin = triangles.size() * k / boxes.size();
+      const std::size_t end = triangles.size() * (k + 1) / boxes.size();
+      for (std::size_t i = begin; i < end; ++i) {
+        usable[i] = !isDegenerate(triangles[i]);
+        if (usable[i]) boxes[k].extend(triangles[i].bounds());
+      }
+    }
+  });
+  for (const Aabb& box : boxes) bounds.extend(box);
+  return usable;
+}
+
 }  // namespace
 
 bool isDegenerate(const Triangle& t) {
@@ -76,14 +98,10 @@ bool isDegenerate(const Triangle& t) {
 
 KdTree::KdTree(std::vector<Triangle> triangles, const Config& config) : config_(config) {
   const auto start = std::chrono::steady_clock::now();
-  std::vector<bool> usable(triangles.size());
-  for (std::size_t i = 0; i < triangles.size(); ++i) {
-    usable[i] = !isDegenerate(triangles[i]);
-    if (usable[i]) bounds_.extend(triangles[i].bounds());
-  }
   const int threads = detail::buildThreads(config_);
   std::unique_ptr<detail::TaskPool> pool;
   if (threads > 1) pool = std::make_unique<detail::TaskPool>(threads);
+  const std::vector<std::uint8_t> usable = screen(triangles, pool.get(), threads, bounds_);
   detail::BuildOutput built =
       detail::buildSah(triangles, usable, bounds_, config_, pool.get(), threads);
   stats_.peakBuildBytes = built.peakBytes;

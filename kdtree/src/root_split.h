@@ -18,7 +18,7 @@ namespace kdt::detail {
 /// Which triangles the build uses, and how the build's threads share the root's work.
 struct RootInput {
   const std::vector<Triangle>& tris;
-  const std::vector<bool>& usable;
+  const std::vector<std::uint8_t>& usable;
   TaskPool* pool;  ///< null for one thread
   int parts;       ///< pieces of the input, one per thread
 };
