@@ -20,7 +20,7 @@ struct Finisher {
   const LargeVector<std::uint32_t>& indices;
   FinishedTree tree;
   LargeVector<std::uint32_t> placeOf;  ///< leaf-order place of each input triangle
-  std::uint32_t placed = 0;            ///< triangles placed so far; tree.ids has room for all
+  std::uint32_t placed = 0;  ///< triangles placed so far (tree.ids has room for all, and one more)
 
   std::uint32_t here() const {
     if (tree.nodes.size() > kMaxPayload) throw std::length_error("kd-tree: too many nodes");
