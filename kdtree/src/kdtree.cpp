@@ -70,14 +70,11 @@ std::vector<std::uint8_t> screen(const std::vector<Triangle>& triangles, detail:
   std::vector<std::uint8_t> usable(triangles.size());
   const int parts = pool != nullptr ? threads : 1;
   std::vector<Aabb> boxes(static_cast<std::size_t>(parts));
-  detail::parallelFor(pool, parts, boxes.size(), [&](std::size_t first, std::size_t last) {
-    for (std::size_t k = first; k < last; ++k) {
-      const std::size_t begin = triangles.size() * k / boxes.size();
-      const std::size_t end = triangles.size() * (k + 1) / boxes.size();
-      for (std::size_t i = begin; i < end; ++i) {
-        usable[i] = !isDegenerate(triangles[i]);
-        if (usable[i]) boxes[k].extend(triangles[i].bounds());
-      }
+  detail::forEachPart(pool, parts, [&](std::size_t k) {
+    const std::size_t end = detail::partBegin(triangles.size(), parts, k + 1);
+    for (std::size_t i = detail::partBegin(triangles.size(), parts, k); i < end; ++i) {
+      usable[i] = !isDegenerate(triangles[i]);
+      if (usable[i]) boxes[k].extend(triangles[i].bounds());
     }
   });
   for (const Aabb& box : boxes) bounds.extend(box);

@@ -6,7 +6,7 @@ namespace kdt::detail {
 namespace {
 
 std::size_t pieceBegin(const RootInput& in, std::size_t k) {
-  return in.tris.size() * k / std::size_t(in.parts);
+  return partBegin(in.tris.size(), in.parts, k);
 }
 
 /// Calls visit(ref) for each usable triangle of piece k, in input order.
@@ -16,20 +16,12 @@ void forEachRootRef(const RootInput& in, std::size_t k, Visit visit) {
     if (in.usable[i]) visit(Ref{in.tris[i].bounds(), static_cast<std::uint32_t>(i)});
 }
 
-/// Runs body(k) for each piece k, piece k on thread k.
-template <typename Body>
-void forEachPiece(const RootInput& in, Body body) {
-  parallelFor(in.pool, in.parts, std::size_t(in.parts), [&](std::size_t first, std::size_t last) {
-    for (std::size_t k = first; k < last; ++k) body(k);
-  });
-}
-
 }  // namespace
 
 SplitChoice findRootSplit(const RootInput& in, std::size_t n, const Aabb& box,
                           const Config& config) {
   std::vector<std::optional<BinCounts>> counts(std::size_t(in.parts));
-  forEachPiece(in, [&](std::size_t k) {
+  forEachPart(in.pool, in.parts, [&](std::size_t k) {
     counts[k].emplace(box, config);
     forEachRootRef(in, k, [&](const Ref& r) { counts[k]->add(r.box); });
   });
@@ -44,7 +36,7 @@ void writeRootRefs(const RootInput& in, Ref* out) {
     for (std::size_t i = pieceBegin(in, k); i < pieceBegin(in, k + 1); ++i)
       first[k + 1] += in.usable[i];
   }
-  forEachPiece(in, [&](std::size_t k) {
+  forEachPart(in.pool, in.parts, [&](std::size_t k) {
     std::size_t j = first[k];
     forEachRootRef(in, k, [&](const Ref& r) { out[j++] = r; });
   });
@@ -64,7 +56,7 @@ std::pair<std::size_t, std::size_t> partitionRoot(const RootInput& in, const Spl
   }
   // Two passes: the pieces' counts place each piece's refs behind those of the pieces before.
   std::vector<std::size_t> nl(parts + 1, 0), nr(parts + 1, 0);
-  forEachPiece(in, [&](std::size_t k) {
+  forEachPart(in.pool, in.parts, [&](std::size_t k) {
     forEachRootRef(in, k, [&](const Ref& r) {
       splitRef(
           r, in.tris[r.tri], s, box, [&](const Ref&) { ++nl[k + 1]; },
@@ -75,7 +67,7 @@ std::pair<std::size_t, std::size_t> partitionRoot(const RootInput& in, const Spl
     nl[k + 1] += nl[k];
     nr[k + 1] += nr[k];
   }
-  forEachPiece(in, [&](std::size_t k) {
+  forEachPart(in.pool, in.parts, [&](std::size_t k) {
     std::size_t l = nl[k], r = nr[k];
     forEachRootRef(in, k, [&](const Ref& ref) {
       splitRef(

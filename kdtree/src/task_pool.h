@@ -46,6 +46,11 @@ class TaskPool {
   std::vector<std::thread> workers_;
 };
 
+/// Where part k of [0, n) cut into `parts` contiguous parts begins (k = parts: n).
+inline std::size_t partBegin(std::size_t n, int parts, std::size_t k) {
+  return n * k / static_cast<std::size_t>(parts);
+}
+
 /// Runs `body(begin, end)` on `parts` contiguous pieces of [0, n): the first on the calling thread,
 /// the others as jobs of `pool` (all on the calling thread where `pool` is null). Rethrows the
 /// first failure once every piece has ended.
@@ -55,7 +60,7 @@ void parallelFor(TaskPool* pool, int parts, std::size_t n, const Body& body) {
     body(std::size_t{0}, n);
     return;
   }
-  const auto bound = [&](int k) { return n * static_cast<std::size_t>(k) / parts; };
+  const auto bound = [&](int k) { return partBegin(n, parts, static_cast<std::size_t>(k)); };
   std::vector<TaskPool::Job> jobs(static_cast<std::size_t>(parts - 1));
   for (int k = 1; k < parts; ++k) {
     jobs[k - 1].run = [&body, begin = bound(k), end = bound(k + 1)] { body(begin, end); };
@@ -72,6 +77,16 @@ void parallelFor(TaskPool* pool, int parts, std::size_t n, const Body& body) {
     if (!failure) failure = job.failure;
   }
   if (failure) std::rethrow_exception(failure);
+}
+
+/// Runs body(k) for k = 0 .. parts − 1, part k on the calling thread or as a job of `pool`, for
+/// work whose parts are known by number (partBegin) rather than by range.
+template <typename Body>
+void forEachPart(TaskPool* pool, int parts, const Body& body) {
+  parallelFor(pool, parts, static_cast<std::size_t>(parts),
+              [&](std::size_t first, std::size_t last) {
+                for (std::size_t k = first; k < last; ++k) body(k);
+              });
 }
 
 }  // namespace kdt::detail
