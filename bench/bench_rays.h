@@ -9,11 +9,7 @@
 
 namespace kdtrace::bench {
 
-struct RayQuery {
-  kdt::Ray ray;
-  float tMin = 0.0f;
-  float tMax = 0.0f;
-};
+using RayQuery = kdt::RayQuery;
 
 /// One ray per pixel of a width × height pinhole camera (45° vertical field of view) on the +z
 /// side of the box, looking at its centre from far enough to see all of it.

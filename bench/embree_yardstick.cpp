@@ -3,11 +3,13 @@
 
 #include <embree3/rtcore.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstring>
 #include <limits>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace kdtrace::bench {
 
@@ -47,30 +49,9 @@ EmbreeYardstick::~EmbreeYardstick() {
   if (impl_->device) rtcReleaseDevice(impl_->device);
 }
 
-kdt::Hit EmbreeYardstick::intersect(const kdt::Ray& ray, float tMin, float tMax) const {
-  RTCIntersectContext context;
-  rtcInitIntersectContext(&context);
-  RTCRayHit rh;
-  rh.ray.org_x = ray.org.x, rh.ray.org_y = ray.org.y, rh.ray.org_z = ray.org.z;
-  rh.ray.dir_x = ray.dir.x, rh.ray.dir_y = ray.dir.y, rh.ray.dir_z = ray.dir.z;
-  rh.ray.tnear = tMin;
-  rh.ray.tfar = tMax;
-  rh.ray.time = 0.0f;
-  rh.ray.mask = 0xFFFFFFFFu;
-  rh.ray.id = 0;
-  rh.ray.flags = 0;
-  rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
-  rh.hit.primID = RTC_INVALID_GEOMETRY_ID;
-  rtcIntersect1(impl_->scene, &context, &rh);
-  kdt::Hit hit;
-  if (rh.hit.geomID != RTC_INVALID_GEOMETRY_ID)
-    hit = {rh.ray.tfar, rh.hit.u, rh.hit.v, rh.hit.primID};
-  return hit;
-}
+namespace {
 
-bool EmbreeYardstick::occluded(const kdt::Ray& ray, float tMin, float tMax) const {
-  RTCIntersectContext context;
-  rtcInitIntersectContext(&context);
+RTCRay toEmbree(const kdt::Ray& ray, float tMin, float tMax) {
   RTCRay r;
   r.org_x = ray.org.x, r.org_y = ray.org.y, r.org_z = ray.org.z;
   r.dir_x = ray.dir.x, r.dir_y = ray.dir.y, r.dir_z = ray.dir.z;
@@ -80,8 +61,79 @@ bool EmbreeYardstick::occluded(const kdt::Ray& ray, float tMin, float tMax) cons
   r.mask = 0xFFFFFFFFu;
   r.id = 0;
   r.flags = 0;
-  rtcOccluded1(impl_->scene, &context, &r);
+  return r;
+}
+
+RTCRayHit toEmbreeRayHit(const kdt::Ray& ray, float tMin, float tMax) {
+  RTCRayHit rh;
+  rh.ray = toEmbree(ray, tMin, tMax);
+  rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+  rh.hit.primID = RTC_INVALID_GEOMETRY_ID;
+  return rh;
+}
+
+kdt::Hit fromEmbree(const RTCRayHit& rh) {
+  kdt::Hit hit;
+  if (rh.hit.geomID != RTC_INVALID_GEOMETRY_ID)
+    hit = {rh.ray.tfar, rh.hit.u, rh.hit.v, rh.hit.primID};
+  return hit;
+}
+
+bool blocked(const RTCRay& r) {
   return r.tfar == -std::numeric_limits<float>::infinity();
+}
+
+/// Rays per stream call: as many as the kd-tree's stream keeps in flight many times over.
+constexpr std::size_t kChunk = 256;
+
+}  // namespace
+
+kdt::Hit EmbreeYardstick::intersect(const kdt::Ray& ray, float tMin, float tMax) const {
+  RTCIntersectContext context;
+  rtcInitIntersectContext(&context);
+  RTCRayHit rh = toEmbreeRayHit(ray, tMin, tMax);
+  rtcIntersect1(impl_->scene, &context, &rh);
+  return fromEmbree(rh);
+}
+
+bool EmbreeYardstick::occluded(const kdt::Ray& ray, float tMin, float tMax) const {
+  RTCIntersectContext context;
+  rtcInitIntersectContext(&context);
+  RTCRay r = toEmbree(ray, tMin, tMax);
+  rtcOccluded1(impl_->scene, &context, &r);
+  return blocked(r);
+}
+
+void EmbreeYardstick::intersect(std::span<const kdt::RayQuery> queries,
+                                std::span<kdt::Hit> hits) const {
+  RTCIntersectContext context;
+  rtcInitIntersectContext(&context);
+  std::vector<RTCRayHit> buffer(kChunk);
+  for (std::size_t begin = 0; begin < queries.size(); begin += kChunk) {
+    const std::size_t n = std::min(kChunk, queries.size() - begin);
+    for (std::size_t i = 0; i < n; ++i) {
+      const kdt::RayQuery& q = queries[begin + i];
+      buffer[i] = toEmbreeRayHit(q.ray, q.tMin, q.tMax);
+    }
+    rtcIntersect1M(impl_->scene, &context, buffer.data(), unsigned(n), sizeof(RTCRayHit));
+    for (std::size_t i = 0; i < n; ++i) hits[begin + i] = fromEmbree(buffer[i]);
+  }
+}
+
+void EmbreeYardstick::occluded(std::span<const kdt::RayQuery> queries,
+                               std::span<std::uint8_t> occluded) const {
+  RTCIntersectContext context;
+  rtcInitIntersectContext(&context);
+  std::vector<RTCRay> buffer(kChunk);
+  for (std::size_t begin = 0; begin < queries.size(); begin += kChunk) {
+    const std::size_t n = std::min(kChunk, queries.size() - begin);
+    for (std::size_t i = 0; i < n; ++i) {
+      const kdt::RayQuery& q = queries[begin + i];
+      buffer[i] = toEmbree(q.ray, q.tMin, q.tMax);
+    }
+    rtcOccluded1M(impl_->scene, &context, buffer.data(), unsigned(n), sizeof(RTCRay));
+    for (std::size_t i = 0; i < n; ++i) occluded[begin + i] = blocked(buffer[i]);
+  }
 }
 
 }  // namespace kdtrace::bench

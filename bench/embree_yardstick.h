@@ -3,7 +3,9 @@
 // Embree; without KDTRACE_HAVE_EMBREE this header is not used.
 #pragma once
 
+#include <cstdint>
 #include <memory>
+#include <span>
 #include <vector>
 
 #include "kdtree/geometry.h"
@@ -20,6 +22,10 @@ class EmbreeYardstick {
 
   kdt::Hit intersect(const kdt::Ray& ray, float tMin, float tMax) const;
   bool occluded(const kdt::Ray& ray, float tMin, float tMax) const;
+  /// Embree's stream queries (rtcIntersect1M, rtcOccluded1M, incoherent context), a chunk of
+  /// rays per call: the yardstick for the kd-tree's queries of many rays at once.
+  void intersect(std::span<const kdt::RayQuery> queries, std::span<kdt::Hit> hits) const;
+  void occluded(std::span<const kdt::RayQuery> queries, std::span<std::uint8_t> occluded) const;
   double buildSeconds() const { return buildSeconds_; }
 
  private:

@@ -1,7 +1,8 @@
 // Build and traversal of the kd-tree on the Stanford bunny and on a grid of 15 bunnies (~1.04M
-// triangles), against Embree 3 on the same rays when KDTRACE_HAVE_EMBREE is set. Traversal
-// figures are Mrays/s of wall-clock time (UseRealTime), with the rays split evenly among the
-// benchmark's threads. Run: build/<dir>/bin/kdtrace_bench --benchmark_filter=...
+// triangles), against Embree 3 on the same rays when KDTRACE_HAVE_EMBREE is set. Each traces one
+// ray per call (kdtree, embree) and streams of rays per call (kdtree_stream, embree_stream).
+// Traversal figures are Mrays/s of wall-clock time (UseRealTime), with the rays split evenly among
+// the benchmark's threads. Run: build/<dir>/bin/kdtrace_bench --benchmark_filter=...
 #include <benchmark/benchmark.h>
 
 #include <cstdlib>
@@ -10,6 +11,7 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <span>
 #include <string>
 #include <thread>
 
@@ -109,20 +111,76 @@ bool assetsPresent(benchmark::State& state) {
   return false;
 }
 
-/// Traces every ray of `rays` once, split among `threads` threads; returns the number of hits.
+/// Who answers the queries: the kd-tree or Embree, one ray per call or a stream of them per call
+/// (KdTree's queries of many rays; Embree's rtcIntersect1M and rtcOccluded1M).
+enum class Tracer { KdTree, KdTreeStream, Embree, EmbreeStream };
+
+bool isEmbree(Tracer t) {
+  return t == Tracer::Embree || t == Tracer::EmbreeStream;
+}
+
+/// Rays per stream call.
+constexpr std::size_t kStreamChunk = 4096;
+
+/// Hits among rays[begin, end), one query per call.
 template <typename Accel>
-std::size_t traceAll(const Accel& accel, const std::vector<RayQuery>& rays, bool shadow,
-                     int threads) {
+std::size_t traceOneByOne(const Accel& accel, const std::vector<RayQuery>& rays, bool shadow,
+                          std::size_t begin, std::size_t end) {
+  std::size_t n = 0;
+  for (std::size_t i = begin; i < end; ++i) {
+    const RayQuery& q = rays[i];
+    n += shadow ? accel.occluded(q.ray, q.tMin, q.tMax)
+                : accel.intersect(q.ray, q.tMin, q.tMax).valid();
+  }
+  return n;
+}
+
+/// The same in streams of kStreamChunk rays.
+template <typename Accel>
+std::size_t traceStreams(const Accel& accel, const std::vector<RayQuery>& rays, bool shadow,
+                         std::size_t begin, std::size_t end) {
+  std::vector<kdt::Hit> hits(shadow ? 0 : kStreamChunk);
+  std::vector<std::uint8_t> blocked(shadow ? kStreamChunk : 0);
+  std::size_t n = 0;
+  for (std::size_t at = begin; at < end; at += kStreamChunk) {
+    const std::size_t count = std::min(kStreamChunk, end - at);
+    const std::span<const RayQuery> queries(rays.data() + at, count);
+    if (shadow) {
+      accel.occluded(queries, std::span(blocked.data(), count));
+      for (std::size_t i = 0; i < count; ++i) n += blocked[i];
+    } else {
+      accel.intersect(queries, std::span(hits.data(), count));
+      for (std::size_t i = 0; i < count; ++i) n += hits[i].valid();
+    }
+  }
+  return n;
+}
+
+/// Traces every ray of `rays` once, split among `threads` threads; returns the number of hits.
+std::size_t traceAll(const Fixture& f, Tracer tracer, const std::vector<RayQuery>& rays,
+                     bool shadow, int threads) {
   std::vector<std::size_t> hits(threads, 0);
   auto work = [&](int t) {
     const std::size_t begin = rays.size() * t / threads, end = rays.size() * (t + 1) / threads;
-    std::size_t n = 0;
-    for (std::size_t i = begin; i < end; ++i) {
-      const RayQuery& q = rays[i];
-      n += shadow ? accel.occluded(q.ray, q.tMin, q.tMax)
-                  : accel.intersect(q.ray, q.tMin, q.tMax).valid();
+    switch (tracer) {
+      case Tracer::KdTree:
+        hits[t] = traceOneByOne(*f.tree, rays, shadow, begin, end);
+        break;
+      case Tracer::KdTreeStream:
+        hits[t] = traceStreams(*f.tree, rays, shadow, begin, end);
+        break;
+#ifdef KDTRACE_HAVE_EMBREE
+      case Tracer::Embree:
+        hits[t] = traceOneByOne(*f.embree, rays, shadow, begin, end);
+        break;
+      case Tracer::EmbreeStream:
+        hits[t] = traceStreams(*f.embree, rays, shadow, begin, end);
+        break;
+#else
+      default:
+        break;
+#endif
     }
-    hits[t] = n;
   };
   std::vector<std::thread> pool;
   for (int t = 1; t < threads; ++t) pool.emplace_back(work, t);
@@ -133,26 +191,21 @@ std::size_t traceAll(const Accel& accel, const std::vector<RayQuery>& rays, bool
   return total;
 }
 
-void traceBenchmark(benchmark::State& state, SceneId scene, RayKind kind, bool embree) {
+void traceBenchmark(benchmark::State& state, SceneId scene, RayKind kind, Tracer tracer) {
   if (!assetsPresent(state)) return;
-  Fixture& f = fixture(scene, embree);
+  Fixture& f = fixture(scene, isEmbree(tracer));
   const std::vector<RayQuery>& rays = f.rays.at(kind);
   const int threads = static_cast<int>(state.range(0));
   const bool shadow = kind == RayKind::Shadow;
   std::size_t hits = 0;
   for (auto _ : state) {
-#ifdef KDTRACE_HAVE_EMBREE
-    hits = embree ? traceAll(*f.embree, rays, shadow, threads)
-                  : traceAll(*f.tree, rays, shadow, threads);
-#else
-    hits = traceAll(*f.tree, rays, shadow, threads);
-#endif
+    hits = traceAll(f, tracer, rays, shadow, threads);
     benchmark::DoNotOptimize(hits);
   }
   state.counters["Mrays/s"] = benchmark::Counter(double(rays.size()) * state.iterations() * 1e-6,
                                                  benchmark::Counter::kIsRate);
   state.counters["hit%"] = 100.0 * double(hits) / double(rays.size());
-  if (!embree) state.counters["SAH"] = f.tree->stats().sahCost;
+  if (!isEmbree(tracer)) state.counters["SAH"] = f.tree->stats().sahCost;
 }
 
 /// Build of the first `range(0)` triangles of the bunny grid on `range(1)` threads.
@@ -192,22 +245,26 @@ void registerAll() {
                                                     {SceneId::BunnyGrid, "bunny15"}};
   const std::pair<RayKind, const char*> kinds[] = {
       {RayKind::Primary, "primary"}, {RayKind::Random, "random"}, {RayKind::Shadow, "shadow"}};
-  std::vector<std::pair<bool, const char*>> accels = {{false, "kdtree"}};
+  std::vector<std::pair<Tracer, const char*>> tracers = {{Tracer::KdTree, "kdtree"},
+                                                         {Tracer::KdTreeStream, "kdtree_stream"}};
 #ifdef KDTRACE_HAVE_EMBREE
-  accels.push_back({true, "embree"});
+  tracers.push_back({Tracer::Embree, "embree"});
+  tracers.push_back({Tracer::EmbreeStream, "embree_stream"});
 #endif
-  for (auto [accel, accelName] : accels) {
-    benchmark::RegisterBenchmark((std::string("Build/") + accelName).c_str(),
-                                 [accel](benchmark::State& s) { buildBenchmark(s, accel); })
-        ->ArgsProduct({{10000, 30000, 100000, 300000, 1 << 20}, {1, 2}})
-        ->UseManualTime()
-        ->Iterations(1)
-        ->Unit(benchmark::kMillisecond);
+  for (auto [tracer, name] : tracers) {
+    if (tracer == Tracer::KdTree || tracer == Tracer::Embree)
+      benchmark::RegisterBenchmark(
+          (std::string("Build/") + name).c_str(),
+          [embree = isEmbree(tracer)](benchmark::State& s) { buildBenchmark(s, embree); })
+          ->ArgsProduct({{10000, 30000, 100000, 300000, 1 << 20}, {1, 2}})
+          ->UseManualTime()
+          ->Iterations(1)
+          ->Unit(benchmark::kMillisecond);
     for (auto [scene, sceneName] : scenes)
       for (auto [kind, kindName] : kinds)
         benchmark::RegisterBenchmark(
-            (std::string("Trace/") + accelName + "/" + sceneName + "/" + kindName).c_str(),
-            [=](benchmark::State& s) { traceBenchmark(s, scene, kind, accel); })
+            (std::string("Trace/") + name + "/" + sceneName + "/" + kindName).c_str(),
+            [=](benchmark::State& s) { traceBenchmark(s, scene, kind, tracer); })
             ->Arg(1)
             ->Arg(2)
             ->UseRealTime()

@@ -1,10 +1,12 @@
 // `kdtrace rays`: traces a binary ray file against a mesh, for comparisons with other tracers.
+#include <algorithm>
 #include <atomic>
 #include <bit>
 #include <chrono>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
+#include <span>
 #include <string>
 #include <thread>
 #include <vector>
@@ -64,14 +66,14 @@ void writeAtomically(const std::string& path, const void* data, std::size_t byte
   }
 }
 
-/// Runs body(i) for i in [0, n) on `threads` threads, in chunks taken from a shared counter.
+/// Runs body(begin, end) over [0, n) on `threads` threads, in chunks taken from a shared counter.
 template <typename Body>
-void parallelFor(std::size_t n, int threads, Body body) {
+void parallelForChunks(std::size_t n, int threads, Body body) {
   constexpr std::size_t kChunk = 4096;
   std::atomic<std::size_t> next{0};
   auto worker = [&] {
     for (std::size_t begin; (begin = next.fetch_add(kChunk)) < n;)
-      for (std::size_t i = begin; i < std::min(n, begin + kChunk); ++i) body(i);
+      body(begin, std::min(n, begin + kChunk));
   };
   std::vector<std::thread> pool;
   for (int t = 1; t < threads; ++t) pool.emplace_back(worker);
@@ -89,21 +91,28 @@ int runRays(const RaysArgs& args) {
   const SceneGeometry geometry(scene, args.accel.options(threads));
   const Accelerator& accel = geometry.accelerator();
 
-  std::vector<HitRecord> hits(args.occluded ? 0 : rays.size());
+  std::vector<kdt::RayQuery> queries(rays.size());
+  for (std::size_t i = 0; i < rays.size(); ++i) {
+    const RayRecord& r = rays[i];
+    queries[i] = {{{r.ox, r.oy, r.oz}, {r.dx, r.dy, r.dz}}, r.tMin, r.tMax};
+  }
+  // A file of rays is traced as streams: the kd-tree traces several rays of a stream in turn,
+  // with the same answers as one at a time.
+  std::vector<kdt::Hit> found(args.occluded ? 0 : rays.size());
   std::vector<std::uint8_t> blocked(args.occluded ? rays.size() : 0);
   const auto start = std::chrono::steady_clock::now();
-  parallelFor(rays.size(), threads, [&](std::size_t i) {
-    const RayRecord& r = rays[i];
-    const kdt::Ray ray{{r.ox, r.oy, r.oz}, {r.dx, r.dy, r.dz}};
-    if (args.occluded) {
-      blocked[i] = accel.occluded(ray, r.tMin, r.tMax) ? 1 : 0;
-    } else {
-      const kdt::Hit h = accel.intersect(ray, r.tMin, r.tMax);
-      hits[i] = {h.t, h.u, h.v, h.prim};
-    }
+  parallelForChunks(rays.size(), threads, [&](std::size_t begin, std::size_t end) {
+    const std::span<const kdt::RayQuery> part(queries.data() + begin, end - begin);
+    if (args.occluded)
+      accel.occludedAll(part, std::span(blocked.data() + begin, end - begin));
+    else
+      accel.intersectAll(part, std::span(found.data() + begin, end - begin));
   });
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  std::vector<HitRecord> hits(found.size());
+  for (std::size_t i = 0; i < found.size(); ++i)
+    hits[i] = {found[i].t, found[i].u, found[i].v, found[i].prim};
 
   if (args.occluded)
     writeAtomically(args.out, blocked.data(), blocked.size());

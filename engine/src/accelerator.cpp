@@ -1,10 +1,26 @@
 #include "kdtrace/accelerator.h"
 
 #include <cstdio>
+#include <stdexcept>
 
 #include "kdtree/kdtree.h"
 
 namespace kdtrace {
+
+void Accelerator::intersectAll(std::span<const kdt::RayQuery> queries,
+                               std::span<kdt::Hit> hits) const {
+  if (queries.size() != hits.size()) throw std::invalid_argument("intersectAll: sizes differ");
+  for (std::size_t i = 0; i < queries.size(); ++i)
+    hits[i] = intersect(queries[i].ray, queries[i].tMin, queries[i].tMax);
+}
+
+void Accelerator::occludedAll(std::span<const kdt::RayQuery> queries,
+                              std::span<std::uint8_t> occluded) const {
+  if (queries.size() != occluded.size()) throw std::invalid_argument("occludedAll: sizes differ");
+  for (std::size_t i = 0; i < queries.size(); ++i)
+    occluded[i] = this->occluded(queries[i].ray, queries[i].tMin, queries[i].tMax);
+}
+
 namespace {
 
 /// Tests every triangle: the reference the kd-tree is checked against. Like the tree it skips
@@ -70,6 +86,14 @@ class KdTreeAccelerator final : public Accelerator {
   }
   bool occluded(const kdt::Ray& ray, float tMin, float tMax) const override {
     return tree_.occluded(ray, tMin, tMax);
+  }
+  void intersectAll(std::span<const kdt::RayQuery> queries,
+                    std::span<kdt::Hit> hits) const override {
+    tree_.intersect(queries, hits);
+  }
+  void occludedAll(std::span<const kdt::RayQuery> queries,
+                   std::span<std::uint8_t> occluded) const override {
+    tree_.occluded(queries, occluded);
   }
   std::string name() const override { return "kd-tree"; }
   double buildSeconds() const override { return tree_.stats().buildSeconds; }

@@ -6,6 +6,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -105,6 +106,47 @@ TEST(CliRays, HitIdsFollowTheFileOrder) {
   ASSERT_EQ(o.exitCode, 0) << o.output;
   const auto bytes = readRecords<std::uint8_t>(occ);
   EXPECT_EQ(bytes, (std::vector<std::uint8_t>{1, 1, 1, 0, 0}));
+}
+
+/// Oblique rays, which the kd-tree traces as streams (several rays in turn), get the same bytes as
+/// brute force, which tests them one at a time. (2,000 small triangles: with 300 larger ones, a
+/// stream that took the wrong side of one-sided nodes still gave the same answers.)
+TEST(CliRays, StreamedKdTreeAnswersMatchBruteForceBitForBit) {
+  TempDir dir("rays-stream");
+  std::string obj;
+  std::mt19937 rng(61);
+  std::uniform_real_distribution<float> u(0.0f, 4.0f), d(-1.0f, 1.0f);
+  for (int i = 0; i < 2000; ++i) {
+    const float x = u(rng), y = u(rng), z = u(rng);
+    for (int k = 0; k < 3; ++k)
+      obj += "v " + std::to_string(x + d(rng) * 0.1f) + " " + std::to_string(y + d(rng) * 0.1f) +
+             " " + std::to_string(z + d(rng) * 0.1f) + "\n";
+    obj += "f " + std::to_string(3 * i + 1) + " " + std::to_string(3 * i + 2) + " " +
+           std::to_string(3 * i + 3) + "\n";
+  }
+  const auto mesh = dir.write("soup.obj", obj);
+  std::vector<RayRecord> rays(5000);
+  for (RayRecord& r : rays) r = {u(rng), u(rng), u(rng), d(rng), d(rng), d(rng), 0, INFINITY};
+  const auto in = dir.path() / "rays.bin";
+  std::ofstream(in, std::ios::binary)
+      .write(reinterpret_cast<const char*>(rays.data()), rays.size() * sizeof(RayRecord));
+  for (const char* flag : {"", " --occluded"}) {
+    const auto kd = dir.path() / "kd.bin", brute = dir.path() / "brute.bin";
+    const std::string common = "rays " + mesh.string() + " --in " + in.string() + flag;
+    const CliResult a = runCli(common + " --out " + kd.string() + " --threads 2");
+    const CliResult b = runCli(common + " --out " + brute.string() + " --accel brute");
+    ASSERT_EQ(a.exitCode, 0) << a.output;
+    ASSERT_EQ(b.exitCode, 0) << b.output;
+    const auto kdBytes = readRecords<std::uint8_t>(kd),
+               bruteBytes = readRecords<std::uint8_t>(brute);
+    EXPECT_EQ(kdBytes, bruteBytes) << "flags '" << flag << "'";
+    std::size_t hitCount = 0;
+    if (*flag)
+      for (std::uint8_t b : kdBytes) hitCount += b;
+    else
+      for (const HitRecord& h : readRecords<HitRecord>(kd)) hitCount += h.id != 0xFFFFFFFFu;
+    EXPECT_GT(hitCount, rays.size() / 10) << "flags '" << flag << "': too few hits to tell";
+  }
 }
 
 TEST(CliRays, TruncatedRayFileIsRefused) {

@@ -49,5 +49,24 @@ TEST(KdTreeMeshes, MatchesBruteForceOnTheFandisk) {
   expectAgreementOnMesh("meshes/fandisk.obj", 10000, 54);
 }
 
+/// The queries of many rays at once give the single-ray answers, bit for bit, on the real meshes
+/// (and 10^5 rays each: no brute force is needed).
+TEST(KdTreeMeshes, StreamQueriesMatchSingleRayQueries) {
+  const char* meshes[] = {"meshes/stanford-bunny.obj", "meshes/teapot.obj", "meshes/cow.obj",
+                          "meshes/fandisk.obj"};
+  std::uint32_t seed = 55;
+  for (const char* relative : meshes) {
+    const std::filesystem::path path = std::filesystem::path(KDTRACE_ASSETS_DIR) / relative;
+    if (!std::filesystem::exists(path)) GTEST_SKIP() << "asset missing: " << path;
+    const std::vector<kdt::Triangle> tris =
+        sceneTriangles(loadScene(path, {.keepDegenerate = true}));
+    const kdt::KdTree tree(tris);
+    kdt::testing::expectStreamMatchesSingleRays(
+        tree, kdt::testing::generatedQueries(tris, tree.bounds(), seed, 100000),
+        path.filename().string() + ", seed " + std::to_string(seed));
+    ++seed;
+  }
+}
+
 }  // namespace
 }  // namespace kdtrace

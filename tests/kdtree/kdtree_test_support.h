@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <bit>
 #include <cmath>
 #include <cstdint>
 #include <random>
@@ -203,6 +204,45 @@ inline void expectAgreementOnRandomRays(const std::vector<Triangle>& tris, const
       ++failures;
       ADD_FAILURE() << "ray " << i << " (seed " << seed << context << "): " << problem;
     }
+  }
+}
+
+/// `count` queries from RayGenerator.
+inline std::vector<RayQuery> generatedQueries(const std::vector<Triangle>& tris, const Aabb& bounds,
+                                              std::uint32_t seed, int count) {
+  RayGenerator generator(tris, bounds, seed);
+  std::vector<RayQuery> queries(count);
+  for (RayQuery& q : queries) generator.next(q.ray, q.tMin, q.tMax);
+  return queries;
+}
+
+/// Whether two hits are the same bits (a miss is t = inf, id kNoHit, on both paths).
+inline bool sameBits(const Hit& a, const Hit& b) {
+  return std::bit_cast<std::uint32_t>(a.t) == std::bit_cast<std::uint32_t>(b.t) &&
+         std::bit_cast<std::uint32_t>(a.u) == std::bit_cast<std::uint32_t>(b.u) &&
+         std::bit_cast<std::uint32_t>(a.v) == std::bit_cast<std::uint32_t>(b.v) && a.prim == b.prim;
+}
+
+/// The tree's stream queries give, bit for bit, the single-ray queries' answers; reports the first
+/// five queries that differ. `context` names the scene and seed.
+inline void expectStreamMatchesSingleRays(const KdTree& tree, const std::vector<RayQuery>& queries,
+                                          const std::string& context) {
+  std::vector<Hit> hits(queries.size());
+  std::vector<std::uint8_t> occluded(queries.size(), 2);
+  tree.intersect(queries, hits);
+  tree.occluded(queries, occluded);
+  int failures = 0;
+  for (std::size_t i = 0; i < queries.size() && failures < 5; ++i) {
+    const RayQuery& q = queries[i];
+    const Hit want = tree.intersect(q.ray, q.tMin, q.tMax);
+    const bool blocked = tree.occluded(q.ray, q.tMin, q.tMax);
+    if (sameBits(hits[i], want) && occluded[i] == std::uint8_t(blocked)) continue;
+    ++failures;
+    ADD_FAILURE() << context << ", query " << i << ": " << str(q.ray, q.tMin, q.tMax)
+                  << ": stream prim " << hits[i].prim << " t " << hits[i].t << " u " << hits[i].u
+                  << " v " << hits[i].v << ", single prim " << want.prim << " t " << want.t << " u "
+                  << want.u << " v " << want.v << "; stream occluded " << int(occluded[i])
+                  << ", single " << blocked;
   }
 }
 

@@ -2,7 +2,9 @@
 // which structure answers them.
 #pragma once
 
+#include <cstdint>
 #include <memory>
+#include <span>
 #include <string>
 #include <utility>
 #include <vector>
@@ -20,6 +22,13 @@ class Accelerator {
   virtual kdt::Hit intersect(const kdt::Ray& ray, float tMin, float tMax) const = 0;
   /// Any hit with t in [tMin, tMax] (shadow rays stop at the first blocker).
   virtual bool occluded(const kdt::Ray& ray, float tMin, float tMax) const = 0;
+  /// The same questions for many rays at once, answers[i] for queries[i], with the same answers.
+  /// The kd-tree traces several rays in turn, which is faster on incoherent rays and slower on
+  /// coherent ones (docs/kdtree.md); the default asks one ray at a time. The spans' sizes must
+  /// match.
+  virtual void intersectAll(std::span<const kdt::RayQuery> queries, std::span<kdt::Hit> hits) const;
+  virtual void occludedAll(std::span<const kdt::RayQuery> queries,
+                           std::span<std::uint8_t> occluded) const;
   virtual std::string name() const = 0;
   virtual double buildSeconds() const = 0;
   /// Named figures of the built structure, for `kdtrace info` and the viewer's panel.

@@ -49,6 +49,13 @@ struct Ray {
   Vec3 dir;
 };
 
+/// A ray with the interval of t in which hits count, for the queries that take many at once.
+struct RayQuery {
+  Ray ray;
+  float tMin = 0.0f;
+  float tMax = 0.0f;
+};
+
 /// Axis-aligned box. The default box is empty (lo > hi), so that extending it by a point works.
 struct Aabb {
   Vec3 lo{std::numeric_limits<float>::infinity(), std::numeric_limits<float>::infinity(),

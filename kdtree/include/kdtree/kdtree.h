@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <memory>
 #include <new>
+#include <span>
 #include <utility>
 #include <vector>
 
@@ -124,6 +125,12 @@ class KdTree {
   Hit intersect(const Ray& ray, float tMin, float tMax) const;
   /// Whether any triangle is hit with t in [tMin, tMax]. Thread-safe.
   bool occluded(const Ray& ray, float tMin, float tMax) const;
+  /// The closest hit of each query, hits[i] for queries[i]: the same answers as the single-ray
+  /// query, bit for bit, computed for several rays at once, which is faster for incoherent rays
+  /// (kdtree/src/traversal_stream.cpp). Throws std::invalid_argument if the sizes differ.
+  void intersect(std::span<const RayQuery> queries, std::span<Hit> hits) const;
+  /// occluded[i]: 1 if queries[i] hits any triangle, else 0; as above.
+  void occluded(std::span<const RayQuery> queries, std::span<std::uint8_t> occluded) const;
 
   const Stats& stats() const { return stats_; }
   const Aabb& bounds() const { return bounds_; }
