@@ -137,21 +137,30 @@ def trace_section():
     ax.legend()
     stamp(fig, " (kdtrace_bench --benchmark_filter=^Trace/.../1/)")
     img = save(fig, "perf-trace.png")
+    # Ratios per CPU-second: each kd-tree mode against Embree's same mode, and the kd-tree's streams
+    # against Embree one ray per call, the yardstick the kd-tree issue names (rtcIntersect1 and
+    # rtcOccluded1).
+    pairs = [(n, d) for n, d in [("kdtree", "embree"), ("kdtree_stream", "embree"),
+                                 ("kdtree_stream", "embree_stream")]
+             if n in accels and d in accels]
     head = ("| scene | rays | " + " | ".join(f"{a} Mrays/s (wall) | {a} Mrays/CPU-s" for a in accels) +
-            (" | kd-tree / Embree (CPU) |" if "embree" in accels else " |"))
-    sep = "|---|---|" + "---|---|" * len(accels) + ("---|" if "embree" in accels else "")
+            "".join(f" | {n} / {d} (CPU)" for n, d in pairs) + " |")
+    sep = "|---|---|" + "---|---|" * len(accels) + "---|" * len(pairs)
     rows = []
     for s, k in groups:
         cells = [f"{best[(a, s, k)][0]:.2f} | {best[(a, s, k)][1]:.2f}" if (a, s, k) in best else "- | -"
                  for a in accels]
-        ratio = ""
-        if "embree" in accels and "kdtree" in accels:
-            ratio = f" {best[('kdtree', s, k)][1] / best[('embree', s, k)][1]:.2f} |"
-        rows.append(f"| {s} | {k} | " + " | ".join(cells) + " |" + ratio)
+        ratios = "".join(f" {best[(n, s, k)][1] / best[(d, s, k)][1]:.2f} |"
+                         if (n, s, k) in best and (d, s, k) in best else " - |" for n, d in pairs)
+        rows.append(f"| {s} | {k} | " + " | ".join(cells) + " |" + ratios)
     return ("### Rays per second against Embree\n\n"
             f"![traversal]({img})\n\n*{STAMP}; `kdtrace_bench --benchmark_filter=^Trace/.*/1/`"
             " (one thread). The benchmark's own figure is wall-clock Mrays/s; on this shared machine"
-            " the per-CPU-second rate is the steadier one and is what the plot shows.*\n\n" + "\n".join([head, sep] + rows) + "\n")
+            " the per-CPU-second rate is the steadier one and is what the plot shows. `kdtree` and"
+            " `embree` trace one ray per call (KdTree::intersect, rtcIntersect1); `kdtree_stream` and"
+            " `embree_stream` take 4,096 rays per call (KdTree's queries of many rays, which keep"
+            " eight in flight; rtcIntersect1M, 256 rays per call, incoherent context).*\n\n"
+            + "\n".join([head, sep] + rows) + "\n")
 
 
 def load_convergence():
