@@ -10,7 +10,6 @@
 
 #include <cmath>
 #include <limits>
-#include <utility>
 
 #include "kdtree/geometry.h"
 
@@ -28,20 +27,27 @@ struct WatertightRay {
   bool inDouble = false;
 
   explicit WatertightRay(const Ray& ray) : org(ray.org), dir(ray.dir) {
-    const float ax = std::fabs(ray.dir.x), ay = std::fabs(ray.dir.y), az = std::fabs(ray.dir.z);
-    kz = (ax > ay) ? (ax > az ? 0 : 2) : (ay > az ? 1 : 2);
-    kx = kz == 2 ? 0 : kz + 1;
-    ky = kx == 2 ? 0 : kx + 1;
-    // Keep the winding: a negative z direction flips the sheared frame.
-    if (ray.dir[kz] < 0.0f) std::swap(kx, ky);
-    sx = ray.dir[kx] / ray.dir[kz];
-    sy = ray.dir[ky] / ray.dir[kz];
-    sz = 1.0f / ray.dir[kz];
+    // Without branches: on incoherent rays each of these comparisons is a coin toss to the branch
+    // predictor (docs/kdtree.md, session 7).
+    const float d[3] = {ray.dir.x, ray.dir.y, ray.dir.z};
+    const float ax = std::fabs(d[0]), ay = std::fabs(d[1]), az = std::fabs(d[2]);
+    const int xy = ax > ay, xz = ax > az, yz = ay > az;
+    // The axis of the largest component: x if it beats y and z, else y if it beats z, else z.
+    kz = 2 - 2 * (xy & xz) - ((xy ^ 1) & yz);
+    kx = kz + 1 - 3 * (kz == 2);
+    ky = kx + 1 - 3 * (kx == 2);
+    // Keep the winding: a negative z direction flips the sheared frame (swaps kx and ky).
+    const int swap = (kx ^ ky) & -static_cast<int>(d[kz] < 0.0f);
+    kx ^= swap;
+    ky ^= swap;
+    sx = d[kx] / d[kz];
+    sy = d[ky] / d[kz];
+    sz = 1.0f / d[kz];
     // A shear factor is lost where it underflows (below the smallest normal float, or to 0 from a
     // nonzero component), and sz also where 1/dz overflows.
     const auto lost = [](float s) { return !(std::fabs(s) >= std::numeric_limits<float>::min()); };
-    inDouble = (ray.dir[kx] != 0.0f && lost(sx)) || (ray.dir[ky] != 0.0f && lost(sy)) || lost(sz) ||
-               std::isinf(sz);
+    inDouble =
+        ((d[kx] != 0.0f) & lost(sx)) | ((d[ky] != 0.0f) & lost(sy)) | lost(sz) | std::isinf(sz);
   }
 };
 
