@@ -52,7 +52,7 @@ struct Lane {
   Hit hit;
   std::size_t query = 0;
   WatertightRay wr{Ray{}};
-  StackEntry stack[kStackSize];
+  StackEntry stack[kStackSize]{};  // zeros: any-hit steps read an entry above the top (masked)
 };
 
 inline std::uint32_t select(std::uint32_t mask, std::uint32_t a, std::uint32_t b) {
@@ -221,22 +221,24 @@ class Stream {
     // As in traversal.cpp: the second child's entry is live only if both are visited, and
     // narrowing by the plane is the identity where the other child lies outside the interval.
     l.stack[l.top] = {v.second, std::max(l.t0, v.tpLo), l.t1};
-    l.top += static_cast<int>(v.visitFirst & v.visitSecond & 1u);
-    const std::uint32_t descend = v.visitFirst | v.visitSecond;
     if constexpr (!AnyHit) {
-      if (!descend) return pop(l);
+      l.top += static_cast<int>(v.visitFirst & v.visitSecond & 1u);
+      if (!(v.visitFirst | v.visitSecond)) return pop(l);
       l.index = select(v.visitFirst, v.first, v.second);
       l.t1 = select(v.visitFirst, std::min(l.t1, v.tpHi), l.t1);
       l.t0 = select(v.visitFirst, l.t0, std::max(l.t0, v.tpLo));
       return true;
     }
-    if (!descend && l.top == 0) return false;
-    // Where the ray descends, this reads the entry just written, and the stack top stays.
-    l.top -= static_cast<int>(~descend & 1u);
-    const StackEntry popped = l.stack[l.top];
-    l.index = select(descend, select(v.visitFirst, v.first, v.second), popped.node);
-    l.t1 = select(descend, select(v.visitFirst, std::min(l.t1, v.tpHi), l.t1), popped.t1);
-    l.t0 = select(descend, select(v.visitFirst, l.t0, std::max(l.t0, v.tpLo)), popped.t0);
+    // Any hit: the next cell is the first child if it is visited, else the entry that is then on
+    // the stack top: the second child's, just written, or the one pushed last.
+    const int top =
+        l.top + static_cast<int>(v.visitSecond & 1u) - static_cast<int>(~v.visitFirst & 1u);
+    if (top < 0) return false;
+    l.top = top;
+    const StackEntry next = l.stack[top];
+    l.index = select(v.visitFirst, v.first, next.node);
+    l.t1 = select(v.visitFirst, std::min(l.t1, v.tpHi), next.t1);
+    l.t0 = select(v.visitFirst, l.t0, next.t0);
     return true;
   }
 
