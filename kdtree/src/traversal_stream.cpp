@@ -247,7 +247,11 @@ class Stream {
     const std::uint64_t* entries = nodes_.data() + l.index;
     const std::uint32_t n = node.triangleCount();
     bool found = false;
-    for (std::uint32_t i = 0; i < n; ++i) __builtin_prefetch(&tris_[detail::leafEntry(entries, i)]);
+    // The first four without a loop whose length is a coin toss (a short leaf requests its last
+    // triangle again), the rest in a loop most leaves skip.
+    for (std::uint32_t i = 0; i < 4; ++i)
+      __builtin_prefetch(&tris_[detail::leafEntry(entries, std::min(i, n - 1))]);
+    for (std::uint32_t i = 4; i < n; ++i) __builtin_prefetch(&tris_[detail::leafEntry(entries, i)]);
     for (std::uint32_t i = 0; i < n; i += 4) {
       detail::Group group;
       for (std::uint32_t k = 0; k < 4; ++k) {
