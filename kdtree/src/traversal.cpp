@@ -157,16 +157,9 @@ Hit traverse(const detail::NodeArray& nodes, const detail::LeafTriangles& tris, 
       const std::uint32_t n = node.triangleCount();
       for (std::uint32_t i = 0; i < n; ++i) __builtin_prefetch(&tris[detail::leafEntry(leaf, i)]);
       if constexpr (Test == TriangleTest::Watertight) {
-        // Four at a time (watertight4.h), the last triangle filling the lanes left over: even a
-        // leaf of one or two triangles measured no slower that way than with the scalar test.
+        // Four at a time (watertight4.h).
         for (std::uint32_t i = 0; i < n; i += 4) {
-          detail::Group group;
-          for (std::uint32_t k = 0; k < 4; ++k) {
-            const detail::LeafTriangle& stored =
-                tris[detail::leafEntry(leaf, std::min(i + k, n - 1))];
-            group.tri[k] = &stored.triangle;
-            group.id[k] = stored.id;
-          }
+          const detail::Group group = detail::leafGroup(leaf, tris, i, n);
           const detail::LaneHit lane =
               detail::intersectWatertight4<AnyHit>(wr, group, tMin, best, hit.prim);
           if (lane.lane < 0) continue;

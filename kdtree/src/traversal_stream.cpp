@@ -253,13 +253,7 @@ class Stream {
       __builtin_prefetch(&tris_[detail::leafEntry(entries, std::min(i, n - 1))]);
     for (std::uint32_t i = 4; i < n; ++i) __builtin_prefetch(&tris_[detail::leafEntry(entries, i)]);
     for (std::uint32_t i = 0; i < n; i += 4) {
-      detail::Group group;
-      for (std::uint32_t k = 0; k < 4; ++k) {
-        const detail::LeafTriangle& stored =
-            tris_[detail::leafEntry(entries, std::min(i + k, n - 1))];
-        group.tri[k] = &stored.triangle;
-        group.id[k] = stored.id;
-      }
+      const detail::Group group = detail::leafGroup(entries, tris_, i, n);
       const detail::LaneHit lane =
           detail::intersectWatertight4<AnyHit>(l.wr, group, l.tMin, l.best, l.hit.prim);
       if (lane.lane < 0) continue;

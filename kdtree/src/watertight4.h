@@ -8,11 +8,14 @@
 // for the scalar test, one per four here.
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <cstring>
 #include <limits>
 
+#include "kdtree/kdtree.h"
 #include "kdtree/triangle_intersect.h"
+#include "node.h"
 
 namespace kdt::detail {
 
@@ -29,6 +32,20 @@ struct Group {
   const Triangle* tri[4];
   std::uint32_t id[4];
 };
+
+/// Entries i to i + 3 of the n in the packed leaf at `leaf` (node.h), as a group: the last triangle
+/// fills the lanes left over (even a leaf of one or two triangles measured no slower that way than
+/// with the scalar test).
+inline Group leafGroup(const std::uint64_t* leaf, const LeafTriangles& tris, std::uint32_t i,
+                       std::uint32_t n) {
+  Group group;
+  for (std::uint32_t k = 0; k < 4; ++k) {
+    const LeafTriangle& stored = tris[leafEntry(leaf, std::min(i + k, n - 1))];
+    group.tri[k] = &stored.triangle;
+    group.id[k] = stored.id;
+  }
+  return group;
+}
 
 /// The four triangles through the scalar test: the rare path, kept out of line so that the
 /// common one stays short.

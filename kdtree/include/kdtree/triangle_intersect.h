@@ -45,9 +45,11 @@ struct WatertightRay {
     sz = 1.0f / d[kz];
     // A shear factor is lost where it underflows (below the smallest normal float, or to 0 from a
     // nonzero component), and sz also where 1/dz overflows.
-    const auto lost = [](float s) { return !(std::fabs(s) >= std::numeric_limits<float>::min()); };
-    inDouble =
-        ((d[kx] != 0.0f) & lost(sx)) | ((d[ky] != 0.0f) & lost(sy)) | lost(sz) | std::isinf(sz);
+    const auto lost = [](float s) -> int {
+      return !(std::fabs(s) >= std::numeric_limits<float>::min());
+    };
+    inDouble = ((d[kx] != 0.0f) & lost(sx)) | ((d[ky] != 0.0f) & lost(sy)) | lost(sz) |
+               static_cast<int>(std::isinf(sz));
   }
 };
 
