@@ -9,15 +9,15 @@
 
 #include "kdtree/kdtree.h"
 #include "node.h"
+#include "ray_clip.h"
 #include "watertight4.h"
 
 namespace kdt {
 namespace {
 
-constexpr float kEps = std::numeric_limits<float>::epsilon() * 0.5f;
-constexpr float kGamma3 = 3 * kEps / (1 - 3 * kEps);
-constexpr float kWiden = 2 * kGamma3;
-constexpr int kStackSize = 64;  // deeper than the build's depth cap (see build_sah.cpp)
+using detail::clipToBox;
+using detail::kStackSize;
+using detail::kWiden;
 
 bool finite(Vec3 v) {
   return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
@@ -36,26 +36,6 @@ bool hasSubnormalDirection(const Ray& ray) {
 /// prefetch never faults.
 inline void prefetchNextLine(const void* p) {
   __builtin_prefetch(reinterpret_cast<const void*>(reinterpret_cast<std::uintptr_t>(p) + 64));
-}
-
-/// Clips the ray to the box. Axes along which the ray does not move are tested by position, so
-/// that 0·inf never turns into NaN. Min and max instead of a swap and an early exit: which slab
-/// distance is nearer is a coin toss to the branch predictor.
-template <typename Real>
-inline bool clipToBox(const Real org[3], const Real dir[3], const Real rcp[3], const Aabb& box,
-                      Real& t0, Real& t1) {
-  const Real lo[3] = {box.lo.x, box.lo.y, box.lo.z}, hi[3] = {box.hi.x, box.hi.y, box.hi.z};
-  for (int a = 0; a < 3; ++a) {
-    if (dir[a] == 0) {
-      if (org[a] < lo[a] || org[a] > hi[a]) return false;
-      continue;
-    }
-    const Real tLo = (lo[a] - org[a]) * rcp[a], tHi = (hi[a] - org[a]) * rcp[a];
-    const Real tn = std::min(tLo, tHi), tf = std::max(tLo, tHi);
-    t0 = std::max(t0, tn - std::fabs(tn) * Real(kWiden));
-    t1 = std::min(t1, tf + std::fabs(tf) * Real(kWiden));
-  }
-  return t0 <= t1;
 }
 
 template <typename Real>

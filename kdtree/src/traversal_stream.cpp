@@ -22,15 +22,14 @@
 
 #include "kdtree/kdtree.h"
 #include "node.h"
+#include "ray_clip.h"
 #include "watertight4.h"
 
 namespace kdt {
 namespace {
 
-constexpr float kEps = std::numeric_limits<float>::epsilon() * 0.5f;
-constexpr float kGamma3 = 3 * kEps / (1 - 3 * kEps);
-constexpr float kWiden = 2 * kGamma3;
-constexpr int kStackSize = 64;  // deeper than the build's depth cap, as in traversal.cpp
+using detail::kStackSize;
+using detail::kWiden;
 /// Rays in flight per thread. Enough independent steps to fill the processor's reorder window;
 /// more only add state to keep in the first-level cache (docs/kdtree.md).
 constexpr int kLanes = 8;
@@ -77,18 +76,6 @@ bool needsSingleRayPath(const Ray& ray, float tMin, float tMax) {
         !std::isfinite(o[a]))
       return true;
   return !(tMin <= tMax);
-}
-
-/// The ray/box clip of traversal.cpp for a ray with no zero direction component.
-bool clipToBox(const Lane& l, const Aabb& box, float& t0, float& t1) {
-  const float lo[3] = {box.lo.x, box.lo.y, box.lo.z}, hi[3] = {box.hi.x, box.hi.y, box.hi.z};
-  for (int a = 0; a < 3; ++a) {
-    const float tLo = (lo[a] - l.org[a]) * l.rcp[a], tHi = (hi[a] - l.org[a]) * l.rcp[a];
-    const float tn = std::min(tLo, tHi), tf = std::max(tLo, tHi);
-    t0 = std::max(t0, tn - std::fabs(tn) * kWiden);
-    t1 = std::min(t1, tf + std::fabs(tf) * kWiden);
-  }
-  return t0 <= t1;
 }
 
 /// The answers: closest hits, or a byte per query for any-hit queries.
@@ -151,7 +138,7 @@ class Stream {
         l.belowFirst[a] = maskOf(dir[a] > 0);
       }
       float t0 = query.tMin, t1 = query.tMax;
-      if (!clipToBox(l, tree_.bounds(), t0, t1)) {
+      if (!detail::clipToBox(l.org, dir, l.rcp, tree_.bounds(), t0, t1)) {
         answer(q, Hit{});
         continue;
       }
