@@ -30,8 +30,9 @@ namespace {
 
 using detail::kStackSize;
 using detail::kWiden;
-/// Rays in flight per thread. Enough independent steps to fill the processor's reorder window;
-/// more only add state to keep in the first-level cache (docs/kdtree.md).
+/// Rays in flight per thread. Four already give the processor enough independent work (1, 2, 4, 8
+/// and 16 traced random rays at 0.87, 1.25 and 1.36–1.38× the single-ray speed, docs/kdtree.md);
+/// eight leave room for a core with a larger reorder window.
 constexpr int kLanes = 8;
 
 struct StackEntry {
