@@ -36,8 +36,8 @@ struct Group {
 /// Entries i to i + 3 of the n in the packed leaf at `leaf` (node.h), as a group: the last triangle
 /// fills the lanes left over (even a leaf of one or two triangles measured no slower that way than
 /// with the scalar test).
-inline Group leafGroup(const std::uint64_t* leaf, const LeafTriangles& tris, std::uint32_t i,
-                       std::uint32_t n) {
+[[gnu::always_inline]] inline Group leafGroup(const std::uint64_t* leaf, const LeafTriangles& tris,
+                                              std::uint32_t i, std::uint32_t n) {
   Group group;
   for (std::uint32_t k = 0; k < 4; ++k) {
     const LeafTriangle& stored = tris[leafEntry(leaf, std::min(i + k, n - 1))];
