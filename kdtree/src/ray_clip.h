@@ -1,6 +1,6 @@
-// What both traversals (traversal.cpp, traversal_stream.cpp) share: the widening of ray/plane
-// distances and the clip of a ray to the tree's box, which must agree bit for bit so that a ray
-// visits the same cells whichever traversal takes it.
+// What both traversals (traversal.cpp, traversal_stream.cpp) share: the finiteness check, the
+// widening of ray/plane distances and the clip of a ray to the tree's box, which must agree bit for
+// bit so that a ray visits the same cells whichever traversal takes it.
 #pragma once
 
 #include <algorithm>
@@ -18,6 +18,12 @@ inline constexpr float kUnitRoundoff = std::numeric_limits<float>::epsilon() * 0
 inline constexpr float kWiden = 2 * (3 * kUnitRoundoff / (1 - 3 * kUnitRoundoff));
 /// Traversal stack entries: deeper than the build's depth cap (see build_sah.cpp).
 inline constexpr int kStackSize = 64;
+
+/// Whether all three components are finite: a ray with a NaN or infinite origin or direction is a
+/// miss before anything else is done.
+inline bool finite(Vec3 v) {
+  return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
+}
 
 /// Clips the ray to the box. Axes along which the ray does not move are tested by position, so
 /// that 0·inf never turns into NaN. Min and max instead of a swap and an early exit: which slab

@@ -16,12 +16,9 @@ namespace kdt {
 namespace {
 
 using detail::clipToBox;
+using detail::finite;
 using detail::kStackSize;
 using detail::kWiden;
-
-bool finite(Vec3 v) {
-  return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
-}
 
 /// Whether the ray has a subnormal direction component. Its float reciprocal overflows, so a
 /// plane distance (split − o)·(1/d) would come out ±inf, or NaN for a ray starting on the plane,

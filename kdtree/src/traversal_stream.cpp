@@ -70,13 +70,11 @@ inline std::uint32_t maskOf(bool b) {
 /// (the ray parallel to a split plane) or subnormal (plane distances in double), or anything the
 /// single-ray query rejects. Such rays take the single-ray query.
 bool needsSingleRayPath(const Ray& ray, float tMin, float tMax) {
-  const float d[3] = {ray.dir.x, ray.dir.y, ray.dir.z};
-  const float o[3] = {ray.org.x, ray.org.y, ray.org.z};
-  for (int a = 0; a < 3; ++a)
-    if (!(std::fabs(d[a]) >= std::numeric_limits<float>::min()) || !std::isfinite(d[a]) ||
-        !std::isfinite(o[a]))
-      return true;
-  return !(tMin <= tMax);
+  const auto zeroOrSubnormal = [](float d) {
+    return !(std::fabs(d) >= std::numeric_limits<float>::min());
+  };
+  return !detail::finite(ray.org) || !detail::finite(ray.dir) || !(tMin <= tMax) ||
+         zeroOrSubnormal(ray.dir.x) || zeroOrSubnormal(ray.dir.y) || zeroOrSubnormal(ray.dir.z);
 }
 
 /// The answers: closest hits, or a byte per query for any-hit queries.
