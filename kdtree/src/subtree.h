@@ -41,8 +41,15 @@ struct BuildContext {
   TaskPool* pool;       ///< null for one thread
   std::size_t forkMin;  ///< a node of at least this many triangles builds its upper child as a job
 
-  /// The pool, where a node of `count` triangles should build its upper child as a job.
-  TaskPool* forkFor(std::size_t count) const { return count >= forkMin ? pool : nullptr; }
+  /// The pool, where a node of `count` triangles should build its upper child as a job: always
+  /// at forkMin or more, and from kParallelMinTriangles up while a thread has nothing to run, so
+  /// that the thread that finishes its subtrees first does not wait for the last one (lazy
+  /// splitting, Tzannes, Caragea, Barua & Vishkin, PPoPP 2010). Where the jobs are cut does not
+  /// change the tree (forkChildren).
+  TaskPool* forkFor(std::size_t count) const {
+    if (pool == nullptr || count < kParallelMinTriangles) return nullptr;
+    return count >= forkMin || pool->hasIdleThread() ? pool : nullptr;
+  }
 };
 
 /// Appends a subtree built on its own, moving its links and offsets behind what `out` holds.

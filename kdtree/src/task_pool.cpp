@@ -19,6 +19,7 @@ void TaskPool::submit(Job& job) {
   {
     std::lock_guard<std::mutex> lock(mutex_);
     queue_.push_back(&job);
+    queued_.store(static_cast<int>(queue_.size()), std::memory_order_release);
   }
   changed_.notify_all();
 }
@@ -40,11 +41,14 @@ void TaskPool::waitFor(Job& job) {
   std::unique_lock<std::mutex> lock(mutex_);
   while (!job.done) {
     if (queue_.empty()) {
+      waiting_.fetch_add(1, std::memory_order_relaxed);
       changed_.wait(lock);
+      waiting_.fetch_sub(1, std::memory_order_relaxed);
       continue;
     }
     Job* next = queue_.back();
     queue_.pop_back();
+    queued_.store(static_cast<int>(queue_.size()), std::memory_order_release);
     lock.unlock();
     execute(*next);
     lock.lock();
@@ -54,10 +58,15 @@ void TaskPool::waitFor(Job& job) {
 void TaskPool::workerLoop() {
   std::unique_lock<std::mutex> lock(mutex_);
   while (true) {
-    changed_.wait(lock, [this] { return stopping_ || !queue_.empty(); });
+    if (queue_.empty() && !stopping_) {
+      waiting_.fetch_add(1, std::memory_order_relaxed);
+      changed_.wait(lock, [this] { return stopping_ || !queue_.empty(); });
+      waiting_.fetch_sub(1, std::memory_order_relaxed);
+    }
     if (queue_.empty()) return;  // stopping, and nothing is left to run
     Job* next = queue_.front();
     queue_.pop_front();
+    queued_.store(static_cast<int>(queue_.size()), std::memory_order_release);
     lock.unlock();
     execute(*next);
     lock.lock();

@@ -34,6 +34,13 @@ class TaskPool {
   void submit(Job& job);
   /// Returns when `job` has run, running queued jobs meanwhile. Does not rethrow its failure.
   void waitFor(Job& job);
+  /// Whether more threads wait with nothing to run than there are queued jobs: a job submitted
+  /// now would start at once. A hint, read without the lock, so it may be stale; the queue's
+  /// count is read first, so that a job taken since is seen with its taker no longer waiting.
+  bool hasIdleThread() const {
+    const int queued = queued_.load(std::memory_order_acquire);
+    return waiting_.load(std::memory_order_relaxed) > queued;
+  }
 
  private:
   void execute(Job& job);
@@ -43,6 +50,10 @@ class TaskPool {
   std::condition_variable changed_;
   std::deque<Job*> queue_;
   bool stopping_ = false;
+  /// Mirrors, for hasIdleThread, of the threads blocked on `changed_` with an empty queue and of
+  /// queue_.size(); written under the mutex.
+  std::atomic<int> waiting_{0};
+  std::atomic<int> queued_{0};
   std::vector<std::thread> workers_;
 };
 
