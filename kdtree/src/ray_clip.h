@@ -1,6 +1,6 @@
-// What both traversals (traversal.cpp, traversal_stream.cpp) share: the finiteness check, the
-// widening of ray/plane distances and the clip of a ray to the tree's box, which must agree bit for
-// bit so that a ray visits the same cells whichever traversal takes it.
+// What the traversals (traversal.cpp, traversal_stream.cpp, traversal_packet.cpp) share: the
+// finiteness check, the widening of ray/plane distances and the clip of a ray to the tree's box,
+// which must agree bit for bit so that a ray visits the same cells whichever traversal takes it.
 #pragma once
 
 #include <algorithm>
@@ -23,6 +23,17 @@ inline constexpr int kStackSize = 64;
 /// miss before anything else is done.
 inline bool finite(Vec3 v) {
   return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
+}
+
+/// Whether traversal.cpp's special paths may be needed: a direction component that is zero (the
+/// ray parallel to a split plane) or subnormal (plane distances in double), or anything the
+/// single-ray query rejects. The stream and packet traversals leave such rays to it.
+inline bool needsSingleRayPath(const Ray& ray, float tMin, float tMax) {
+  const auto zeroOrSubnormal = [](float d) {
+    return !(std::fabs(d) >= std::numeric_limits<float>::min());
+  };
+  return !finite(ray.org) || !finite(ray.dir) || !(tMin <= tMax) || zeroOrSubnormal(ray.dir.x) ||
+         zeroOrSubnormal(ray.dir.y) || zeroOrSubnormal(ray.dir.z);
 }
 
 /// Clips the ray to the box. Axes along which the ray does not move are tested by position, so

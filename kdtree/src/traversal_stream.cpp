@@ -9,7 +9,9 @@
 // chains to overlap, as Aila & Laine's "persistent threads" do on a GPU ("Understanding the
 // Efficiency of Ray Traversal on GPUs", HPG 2009) and as software pipelining does for pointer
 // chasing. Each ray visits the same nodes in the same order and tests the same triangles against
-// the same closest hit as in traversal.cpp, so the hits are the same bits.
+// the same closest hit as in traversal.cpp, so the hits are the same bits. Runs of four coherent
+// rays (a camera's, through neighbouring pixels) are traced as packets instead
+// (traversal_packet.h), which share the walk.
 #include <algorithm>
 #include <bit>
 #include <cmath>
@@ -23,6 +25,7 @@
 #include "kdtree/kdtree.h"
 #include "node.h"
 #include "ray_clip.h"
+#include "traversal_packet.h"
 #include "watertight4.h"
 
 namespace kdt {
@@ -66,17 +69,6 @@ inline std::uint32_t maskOf(bool b) {
   return 0u - static_cast<std::uint32_t>(b);
 }
 
-/// Whether traversal.cpp's special paths may be needed: a direction component that is zero
-/// (the ray parallel to a split plane) or subnormal (plane distances in double), or anything the
-/// single-ray query rejects. Such rays take the single-ray query.
-bool needsSingleRayPath(const Ray& ray, float tMin, float tMax) {
-  const auto zeroOrSubnormal = [](float d) {
-    return !(std::fabs(d) >= std::numeric_limits<float>::min());
-  };
-  return !detail::finite(ray.org) || !detail::finite(ray.dir) || !(tMin <= tMax) ||
-         zeroOrSubnormal(ray.dir.x) || zeroOrSubnormal(ray.dir.y) || zeroOrSubnormal(ray.dir.z);
-}
-
 /// The answers: closest hits, or a byte per query for any-hit queries.
 template <bool AnyHit>
 using Answer = std::conditional_t<AnyHit, std::uint8_t, Hit>;
@@ -118,14 +110,35 @@ class Stream {
       answers_[q] = tree_.intersect(query.ray, query.tMin, query.tMax);
   }
 
+  /// Whether the four queries from `q` on form a packet (traversal_packet.h), which is then
+  /// traced and answered. Out of line, and start() always inlined: with this inlined, GCC made
+  /// start() a call from the lanes' loop, and random rays ran 5–10% slower.
+  [[gnu::noinline]] bool answeredAsPacket(std::size_t q) {
+    if (nodes_.empty() || !detail::formsPacket(&queries_[q])) return false;
+    Hit hits[4];
+    detail::tracePacket<AnyHit>(nodes_, tris_, tree_.bounds(), &queries_[q], hits);
+    for (int k = 0; k < 4; ++k) answer(q + k, hits[k]);
+    return true;
+  }
+
   /// Gives the lane the next query that needs traversal, answering the others on the way;
   /// whether one was left.
-  bool start(Lane& l) {
+  [[gnu::always_inline]] bool start(Lane& l) {
     while (next_ < queries_.size()) {
+      // Packets of four from every fourth query on: a camera's rays through neighbouring pixels
+      // come in order. Incoherent rays pay for one comparison per four: the first and last of
+      // the four differ in sign seven times in eight.
+      if (next_ % 4 == 0 && next_ + 4 <= queries_.size() &&
+          detail::directionSigns(queries_[next_].ray.dir) ==
+              detail::directionSigns(queries_[next_ + 3].ray.dir) &&
+          answeredAsPacket(next_)) {
+        next_ += 4;
+        continue;
+      }
       const std::size_t q = next_++;
       const RayQuery& query = queries_[q];
       const Ray& ray = query.ray;
-      if (nodes_.empty() || needsSingleRayPath(ray, query.tMin, query.tMax)) {
+      if (nodes_.empty() || detail::needsSingleRayPath(ray, query.tMin, query.tMax)) {
         answerAlone(q);
         continue;
       }

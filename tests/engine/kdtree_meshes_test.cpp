@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <limits>
 
 #include "../kdtree/kdtree_test_support.h"
 #include "kdtrace/scene_geometry.h"
@@ -50,7 +51,7 @@ TEST(KdTreeMeshes, MatchesBruteForceOnTheFandisk) {
 }
 
 /// The queries of many rays at once give the single-ray answers, bit for bit, on the real meshes
-/// (and 10^5 rays each: no brute force is needed).
+/// (10^5 random rays each, and a camera's 320 × 240: no brute force is needed).
 TEST(KdTreeMeshes, StreamQueriesMatchSingleRayQueries) {
   const char* meshes[] = {"meshes/stanford-bunny.obj", "meshes/teapot.obj", "meshes/cow.obj",
                           "meshes/fandisk.obj"};
@@ -65,6 +66,14 @@ TEST(KdTreeMeshes, StreamQueriesMatchSingleRayQueries) {
         tree, kdt::testing::generatedQueries(tris, tree.bounds(), seed, 100000),
         path.filename().string() + ", seed " + std::to_string(seed));
     ++seed;
+    // A camera's rays, which the streams trace as packets of four (traversal_packet.h).
+    const kdt::Aabb& box = tree.bounds();
+    const kdt::Vec3 centre = (box.lo + box.hi) * 0.5f, extent = box.hi - box.lo;
+    kdt::testing::expectStreamMatchesSingleRays(
+        tree,
+        kdt::testing::cameraQueries(centre + kdt::Vec3{0.4f, 0.3f, 2.0f} * extent.z, centre, 320,
+                                    240, 0.0f, std::numeric_limits<float>::infinity()),
+        path.filename().string() + ", camera");
   }
 }
 

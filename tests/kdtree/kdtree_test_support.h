@@ -216,6 +216,28 @@ inline std::vector<RayQuery> generatedQueries(const std::vector<Triangle>& tris,
   return queries;
 }
 
+/// A pinhole camera's rays through a w × h grid, row by row, so that runs of four neighbours move
+/// the same way and form packets (traversal_packet.h): from `eye` towards `target` with a field of
+/// view of about 60°, t in [tMin, tMax] in units of |target − eye|.
+inline std::vector<RayQuery> cameraQueries(Vec3 eye, Vec3 target, int w, int h, float tMin,
+                                           float tMax) {
+  const Vec3 forward = target - eye;
+  const float length = std::sqrt(dot(forward, forward));
+  const Vec3 hint = std::fabs(forward.y) < 0.9f * length ? Vec3{0, 1, 0} : Vec3{1, 0, 0};
+  Vec3 right = cross(forward, hint);
+  right = right * (length / std::sqrt(dot(right, right)));
+  Vec3 up = cross(right, forward);
+  up = up * (length / std::sqrt(dot(up, up)));
+  std::vector<RayQuery> queries;
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      const float sx = ((float(x) + 0.5f) / float(w) - 0.5f) * 1.15f;
+      const float sy = ((float(y) + 0.5f) / float(h) - 0.5f) * 1.15f;
+      queries.push_back({{eye, forward + right * sx + up * sy}, tMin, tMax});
+    }
+  return queries;
+}
+
 /// Whether two hits are the same bits (a miss is t = inf, id kNoHit, on both paths).
 inline bool sameBits(const Hit& a, const Hit& b) {
   return std::bit_cast<std::uint32_t>(a.t) == std::bit_cast<std::uint32_t>(b.t) &&

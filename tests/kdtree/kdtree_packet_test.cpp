@@ -1,0 +1,108 @@
+// Coherent rays in a stream are traced four at a time as packets (kdtree/src/traversal_packet.h),
+// and still answer exactly what the single-ray queries answer.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <limits>
+
+#include "kdtree_test_support.h"
+#include "traversal_packet.h"
+
+namespace kdt::testing {
+namespace {
+
+constexpr float kInf = std::numeric_limits<float>::infinity();
+const Aabb kUnit{{0, 0, 0}, {1, 1, 1}};
+
+/// How many of the runs of four queries from every fourth one on form packets.
+int packets(const std::vector<RayQuery>& queries) {
+  int n = 0;
+  for (std::size_t i = 0; i + 4 <= queries.size(); i += 4) n += detail::formsPacket(&queries[i]);
+  return n;
+}
+
+/// Cameras outside the scene's box, inside it, and segments ending on a plane through its centre
+/// (coherent shadow rays), on a 64 × 48 grid each; the runs must mostly form packets, or the test
+/// would not reach the packet traversal.
+void expectCamerasOnScene(const std::vector<Triangle>& tris, const char* scene) {
+  const KdTree tree(tris);
+  const Aabb box = tris.empty() ? kUnit : tree.bounds();
+  const Vec3 centre = (box.lo + box.hi) * 0.5f, extent = box.hi - box.lo;
+  const float size = std::max(extent.x, std::max(extent.y, extent.z));
+  const struct {
+    Vec3 eye, target;
+    float tMin, tMax;
+    const char* name;
+  } cameras[] = {
+      {centre + Vec3{0.3f * size, 0.2f * size, 2.5f * size}, centre, 0.0f, kInf, "outside"},
+      {centre + Vec3{-0.1f * size, 0.05f * size, 0.02f * size}, centre + Vec3{size, 0, 0}, 0.0f,
+       kInf, "inside"},
+      {box.lo + extent * 0.1f, centre, 0.01f, 1.0f, "segments"},
+  };
+  for (const auto& c : cameras) {
+    const std::vector<RayQuery> queries = cameraQueries(c.eye, c.target, 64, 48, c.tMin, c.tMax);
+    const std::string context = std::string(scene) + ", camera " + c.name;
+    ASSERT_GT(packets(queries), 64 * 48 / 4 / 2) << context;
+    expectStreamMatchesSingleRays(tree, queries, context);
+  }
+}
+
+TEST(KdTreePacket, CameraRaysMatchSingleRayQueriesOnAdversarialScenes) {
+  expectCamerasOnScene(randomSoup(400, kUnit, 0.1f, 201), "random soup");
+  std::vector<Triangle> coplanar = randomSoup(200, kUnit, 0.1f, 202);
+  for (Triangle& t : coplanar) t.v0.y = t.v1.y = t.v2.y = 0.375f;
+  expectCamerasOnScene(coplanar, "coplanar in y = 0.375");
+  std::vector<Triangle> same(200,
+                             Triangle{{0.1f, 0.2f, 0.3f}, {0.9f, 0.25f, 0.4f}, {0.5f, 0.8f, 0.6f}});
+  expectCamerasOnScene(same, "200 identical triangles");
+  std::vector<Triangle> slivers;
+  for (const Triangle& t : randomSoup(300, kUnit, 0.3f, 203))
+    slivers.push_back({t.v0, t.v1, t.v0 + (t.v1 - t.v0) * 0.5f + Vec3{1e-5f, 0, 1e-5f}});
+  expectCamerasOnScene(slivers, "slivers");
+  expectCamerasOnScene({Triangle{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}}, "one triangle");
+  expectCamerasOnScene({}, "no triangle");
+  expectCamerasOnScene(randomSoup(300, {{1e8f, -3e8f, 2e8f}, {3e8f, -1e8f, 4e8f}}, 0.1f, 204),
+                       "huge coordinates");
+  expectCamerasOnScene(randomSoup(300, {{-1e-8f, 2e-8f, -1e-8f}, {1e-8f, 4e-8f, 1e-8f}}, 0.1f, 205),
+                       "tiny coordinates");
+  expectCamerasOnScene(latticeCubes(4), "lattice cubes");
+}
+
+/// Rays whose packets are broken up (one of each four needs the single-ray path, or moves another
+/// way) among packets, so that packets, lanes and single rays take turns in one stream.
+TEST(KdTreePacket, BrokenPacketsAmongPacketsMatchSingleRayQueries) {
+  const std::vector<Triangle> tris = latticeCubes(4);
+  const KdTree tree(tris);
+  std::vector<RayQuery> queries =
+      cameraQueries({-1.5f, 2.2f, -0.7f}, {4.1f, 3.9f, 4.3f}, 64, 64, 0.0f, kInf);
+  for (std::size_t i = 5; i < queries.size(); i += 9) {
+    if (i % 2) queries[i].ray.dir.y = 0.0f;
+    if (i % 3 == 0) queries[i].ray.dir = queries[i].ray.dir * -1.0f;
+  }
+  ASSERT_GT(packets(queries), 64 * 64 / 4 / 2);
+  expectStreamMatchesSingleRays(tree, queries, "lattice cubes, broken packets");
+}
+
+TEST(KdTreePacket, FormsPacketsOnlyFromRaysOfOneOctantOnTheCommonPath) {
+  const RayQuery q{{{0.5f, 0.5f, 0.5f}, {0.3f, -0.2f, 0.9f}}, 0.0f, kInf};
+  std::vector<RayQuery> four(4, q);
+  EXPECT_TRUE(detail::formsPacket(four.data()));
+  for (int axis = 0; axis < 3; ++axis) {
+    std::vector<RayQuery> other = four;
+    other[3].ray.dir[axis] = -other[3].ray.dir[axis];
+    EXPECT_FALSE(detail::formsPacket(other.data())) << "sign flipped on axis " << axis;
+    other = four;
+    other[1].ray.dir[axis] = 0.0f;
+    EXPECT_FALSE(detail::formsPacket(other.data())) << "zero component on axis " << axis;
+  }
+  std::vector<RayQuery> empty = four;
+  empty[2].tMin = 2.0f;
+  empty[2].tMax = 1.0f;
+  EXPECT_FALSE(detail::formsPacket(empty.data())) << "empty interval";
+  std::vector<RayQuery> nan = four;
+  nan[0].ray.org.x = std::numeric_limits<float>::quiet_NaN();
+  EXPECT_FALSE(detail::formsPacket(nan.data())) << "NaN origin";
+}
+
+}  // namespace
+}  // namespace kdt::testing
