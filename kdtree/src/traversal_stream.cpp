@@ -73,7 +73,8 @@ inline std::uint32_t maskOf(bool b) {
 template <bool AnyHit>
 using Answer = std::conditional_t<AnyHit, std::uint8_t, Hit>;
 
-template <bool AnyHit>
+/// Packets: whether the stream looks for runs of four coherent rays (mostlyPackets).
+template <bool AnyHit, bool Packets>
 class Stream {
  public:
   Stream(const KdTree& tree, const detail::NodeArray& nodes, const detail::LeafTriangles& tris,
@@ -128,7 +129,7 @@ class Stream {
       // Packets of four from every fourth query on: a camera's rays through neighbouring pixels
       // come in order. Incoherent rays pay for one comparison per four: the first and last of
       // the four differ in sign seven times in eight.
-      if (next_ % 4 == 0 && next_ + 4 <= queries_.size() &&
+      if (Packets && next_ % 4 == 0 && next_ + 4 <= queries_.size() &&
           detail::directionSigns(queries_[next_].ray.dir) ==
               detail::directionSigns(queries_[next_ + 3].ray.dir) &&
           answeredAsPacket(next_)) {
@@ -285,6 +286,26 @@ class Stream {
   Lane lanes_[kLanes];
 };
 
+/// Whether most of the first 64 runs of four queries form packets: only then does the stream look
+/// for them. The check on every fourth query, small as it is, cost incoherent streams 3–6%
+/// (docs/kdtree.md, session 8); a mixed stream gets the answers right either way.
+bool mostlyPackets(std::span<const RayQuery> queries) {
+  const std::size_t runs = std::min<std::size_t>(64, queries.size() / 4);
+  std::size_t packets = 0;
+  for (std::size_t i = 0; i < runs; ++i) packets += detail::formsPacket(&queries[4 * i]);
+  return runs > 0 && 2 * packets > runs;
+}
+
+template <bool AnyHit>
+void runStream(const KdTree& tree, const detail::NodeArray& nodes,
+               const detail::LeafTriangles& tris, std::span<const RayQuery> queries,
+               std::span<Answer<AnyHit>> answers) {
+  if (mostlyPackets(queries))
+    Stream<AnyHit, true>(tree, nodes, tris, queries, answers).run();
+  else
+    Stream<AnyHit, false>(tree, nodes, tris, queries, answers).run();
+}
+
 void checkSizes(std::size_t queries, std::size_t answers) {
   if (queries != answers)
     throw std::invalid_argument("kd-tree stream query: " + std::to_string(queries) +
@@ -296,7 +317,7 @@ void checkSizes(std::size_t queries, std::size_t answers) {
 void KdTree::intersect(std::span<const RayQuery> queries, std::span<Hit> hits) const {
   checkSizes(queries.size(), hits.size());
   if (config_.triangleTest == TriangleTest::Watertight) {
-    Stream<false>(*this, nodes_, triangles_, queries, hits).run();
+    runStream<false>(*this, nodes_, triangles_, queries, hits);
     return;
   }
   for (std::size_t i = 0; i < queries.size(); ++i)
@@ -306,7 +327,7 @@ void KdTree::intersect(std::span<const RayQuery> queries, std::span<Hit> hits) c
 void KdTree::occluded(std::span<const RayQuery> queries, std::span<std::uint8_t> occluded) const {
   checkSizes(queries.size(), occluded.size());
   if (config_.triangleTest == TriangleTest::Watertight) {
-    Stream<true>(*this, nodes_, triangles_, queries, occluded).run();
+    runStream<true>(*this, nodes_, triangles_, queries, occluded);
     return;
   }
   for (std::size_t i = 0; i < queries.size(); ++i)

@@ -83,6 +83,22 @@ TEST(KdTreePacket, BrokenPacketsAmongPacketsMatchSingleRayQueries) {
   expectStreamMatchesSingleRays(tree, queries, "lattice cubes, broken packets");
 }
 
+/// A stream looks for packets only where most of its first runs form them: camera rays after
+/// incoherent ones (no packets looked for), and incoherent rays after camera rays (looked for in
+/// vain), answer as single rays do either way.
+TEST(KdTreePacket, MixedStreamsMatchSingleRayQueries) {
+  const std::vector<Triangle> tris = randomSoup(500, kUnit, 0.1f, 206);
+  const KdTree tree(tris);
+  const std::vector<RayQuery> camera =
+      cameraQueries({0.4f, 0.6f, 2.5f}, {0.5f, 0.5f, 0.5f}, 64, 48, 0.0f, kInf);
+  const std::vector<RayQuery> random = generatedQueries(tris, tree.bounds(), 207, 3000);
+  std::vector<RayQuery> randomFirst = random, cameraFirst = camera;
+  randomFirst.insert(randomFirst.end(), camera.begin(), camera.end());
+  cameraFirst.insert(cameraFirst.end(), random.begin(), random.end());
+  expectStreamMatchesSingleRays(tree, randomFirst, "random soup, random rays then a camera's");
+  expectStreamMatchesSingleRays(tree, cameraFirst, "random soup, a camera's rays then random ones");
+}
+
 TEST(KdTreePacket, FormsPacketsOnlyFromRaysOfOneOctantOnTheCommonPath) {
   const RayQuery q{{{0.5f, 0.5f, 0.5f}, {0.3f, -0.2f, 0.9f}}, 0.0f, kInf};
   std::vector<RayQuery> four(4, q);
