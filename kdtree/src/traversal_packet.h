@@ -12,21 +12,21 @@
 
 namespace kdt::detail {
 
-/// Whether the four queries at `q` can be traced as a packet: each one takes the streams' common
-/// path (needsSingleRayPath is false for it) and all four have the same direction signs, so that
-/// every node orders its children alike for them. Inline: the streams ask it of every query.
 /// The direction's signs as three bits.
 inline unsigned directionSigns(Vec3 d) {
   return static_cast<unsigned>(d.x > 0) | static_cast<unsigned>(d.y > 0) << 1 |
          static_cast<unsigned>(d.z > 0) << 2;
 }
 
+/// Whether the four queries at `q` can be traced as a packet: all four have the same direction
+/// signs, so that every node orders its children alike for them, and each one takes the streams'
+/// common path (needsSingleRayPath is false for it).
 inline bool formsPacket(const RayQuery* q) {
-  // The signs first, as one code per ray and one branch: for incoherent rays whether two signs
+  // The signs first, compared as codes with one branch: for incoherent rays whether two signs
   // agree is a coin toss, whether all twelve do almost never.
-  const auto signs = directionSigns;
-  const unsigned s0 = signs(q[0].ray.dir);
-  if (((s0 ^ signs(q[1].ray.dir)) | (s0 ^ signs(q[2].ray.dir)) | (s0 ^ signs(q[3].ray.dir))) != 0)
+  const unsigned s0 = directionSigns(q[0].ray.dir);
+  if (((s0 ^ directionSigns(q[1].ray.dir)) | (s0 ^ directionSigns(q[2].ray.dir)) |
+       (s0 ^ directionSigns(q[3].ray.dir))) != 0)
     return false;
   for (int k = 0; k < 4; ++k)
     if (needsSingleRayPath(q[k].ray, q[k].tMin, q[k].tMax)) return false;

@@ -127,8 +127,8 @@ class Stream {
   [[gnu::always_inline]] bool start(Lane& l) {
     while (next_ < queries_.size()) {
       // Packets of four from every fourth query on: a camera's rays through neighbouring pixels
-      // come in order. Incoherent rays pay for one comparison per four: the first and last of
-      // the four differ in sign seven times in eight.
+      // come in order. Where a stream looks for them at all (mostlyPackets), an incoherent run
+      // costs one comparison: its first and last rays differ in sign seven times in eight.
       if (Packets && next_ % 4 == 0 && next_ + 4 <= queries_.size() &&
           detail::directionSigns(queries_[next_].ray.dir) ==
               detail::directionSigns(queries_[next_ + 3].ray.dir) &&
