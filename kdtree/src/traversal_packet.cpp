@@ -134,26 +134,25 @@ class Packet {
     }
   }
 
-  /// Tests the leaf's triangles for each ray that takes part; whether a ray found a hit.
+  /// Tests the leaf's triangles for each ray that takes part, each group of four gathered once
+  /// for all of them (the order of the tests does not change a ray's closest hit: hitPrecedes is
+  /// a total order); whether a ray found a hit.
   bool leaf(NodeView node, std::uint32_t index, Int4 active) {
     const std::uint64_t* entries = nodes_.data() + index;
     const std::uint32_t n = node.triangleCount();
     for (std::uint32_t i = 0; i < n; ++i) __builtin_prefetch(&tris_[leafEntry(entries, i)]);
     bool found = false;
-    for (int k = 0; k < 4; ++k) {
-      if (!active[k]) continue;
-      for (std::uint32_t i = 0; i < n; i += 4) {
-        const Group group = leafGroup(entries, tris_, i, n);
+    for (std::uint32_t i = 0; i < n; i += 4) {
+      const Group group = leafGroup(entries, tris_, i, n);
+      for (int k = 0; k < 4; ++k) {
+        if (!active[k] || finished_[k]) continue;
         const LaneHit lane =
             intersectWatertight4<AnyHit>(wr_[k], group, tMin_[k], best_[k], hit_[k].prim);
         if (lane.lane < 0) continue;
         hit_[k] = {lane.t, lane.u, lane.v, group.id[lane.lane]};
         best_[k] = lane.t;
         found = true;
-        if constexpr (AnyHit) {
-          finished_[k] = -1;
-          break;
-        }
+        if constexpr (AnyHit) finished_[k] = -1;
       }
     }
     return found;
