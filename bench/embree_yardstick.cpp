@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdlib>
 #include <cstring>
 #include <limits>
 #include <stdexcept>
@@ -20,9 +21,13 @@ struct EmbreeYardstick::Impl {
 
 EmbreeYardstick::EmbreeYardstick(const std::vector<kdt::Triangle>& triangles, int threads)
     : impl_(std::make_unique<Impl>()) {
-  const std::string config = "threads=" + std::to_string(threads);
+  std::string config = "threads=" + std::to_string(threads);
+  // KDT_EMBREE_CONFIG is appended to Embree's device configuration, so that Embree can be measured
+  // restricted to the kd-tree's own 4-wide instructions ("isa=sse4.2") without a rebuild.
+  if (const char* extra = std::getenv("KDT_EMBREE_CONFIG")) config += std::string(",") + extra;
   impl_->device = rtcNewDevice(config.c_str());
-  if (!impl_->device) throw std::runtime_error("Embree: rtcNewDevice failed");
+  if (!impl_->device)
+    throw std::runtime_error("Embree: rtcNewDevice failed with \"" + config + "\"");
   const auto start = std::chrono::steady_clock::now();
   impl_->scene = rtcNewScene(impl_->device);
   rtcSetSceneFlags(impl_->scene, RTC_SCENE_FLAG_ROBUST);
