@@ -24,7 +24,8 @@ EmbreeYardstick::EmbreeYardstick(const std::vector<kdt::Triangle>& triangles, in
   std::string config = "threads=" + std::to_string(threads);
   // KDT_EMBREE_CONFIG is appended to Embree's device configuration, so that Embree can be measured
   // restricted to the kd-tree's own 4-wide instructions ("isa=sse4.2") without a rebuild.
-  if (const char* extra = std::getenv("KDT_EMBREE_CONFIG")) config += std::string(",") + extra;
+  const char* extra = std::getenv("KDT_EMBREE_CONFIG");
+  if (extra && *extra) config += std::string(",") + extra;
   impl_->device = rtcNewDevice(config.c_str());
   if (!impl_->device)
     throw std::runtime_error("Embree: rtcNewDevice failed with \"" + config + "\"");
