@@ -7,7 +7,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstring>
 
 #include "node.h"
 #include "ray_clip.h"
@@ -16,24 +15,12 @@
 namespace kdt::detail {
 namespace {
 
-bool any(Int4 m) {
-  return (m[0] | m[1] | m[2] | m[3]) != 0;
-}
-
 // std::min and std::max lane by lane, down to which operand a NaN gives back.
 Float4 min4(Float4 a, Float4 b) {
   return b < a ? b : a;
 }
 Float4 max4(Float4 a, Float4 b) {
   return a < b ? b : a;
-}
-// std::fabs lane by lane: the sign bit cleared, so that −0 gives +0 as it does.
-Float4 abs4(Float4 x) {
-  Int4 bits;
-  std::memcpy(&bits, &x, sizeof bits);
-  bits &= 0x7FFFFFFF;
-  std::memcpy(&x, &bits, sizeof x);
-  return x;
 }
 
 /// A cell still to visit: for each ray its interval, and whether it takes part.
@@ -75,7 +62,7 @@ class Packet {
       t1[k] = hi;
     }
     for (int a = 0; a < 3; ++a) belowFirst_[a] = q[0].ray.dir[a] > 0;
-    if (any(active)) walk(t0, t1, active);
+    if (anyLane(active)) walk(t0, t1, active);
     for (int k = 0; k < 4; ++k) out[k] = hit_[k];
   }
 
@@ -102,7 +89,7 @@ class Packet {
         const bool hasSecond = payload != (belowFirst ? kAboveIsEmpty : kBelowIsEmpty);
         const Int4 visitFirst = active & (tpHi >= t0) & (hasFirst ? -1 : 0);
         const Int4 visitSecond = active & (tpLo <= t1) & (hasSecond ? -1 : 0);
-        const bool anyFirst = any(visitFirst), anySecond = any(visitSecond);
+        const bool anyFirst = anyLane(visitFirst), anySecond = anyLane(visitSecond);
         if (anyFirst) {
           if (anySecond) stack[top++] = {max4(t0, tpLo), t1, visitSecond, second};
           index = first;
@@ -125,7 +112,7 @@ class Packet {
         if (top == 0) return;
         const PacketEntry& e = stack[--top];
         active = e.active & ~finished_ & (e.t0 <= best_);
-        if (!any(active)) continue;
+        if (!anyLane(active)) continue;
         index = e.node;
         t0 = e.t0;
         t1 = e.t1;

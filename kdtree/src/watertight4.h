@@ -22,6 +22,20 @@ namespace kdt::detail {
 using Float4 = float __attribute__((vector_size(16)));
 using Int4 = std::int32_t __attribute__((vector_size(16)));
 
+/// Whether any lane of the mask is set.
+inline bool anyLane(Int4 m) {
+  return (m[0] | m[1] | m[2] | m[3]) != 0;
+}
+
+/// std::fabs lane by lane: the sign bit cleared, so that −0 gives +0 as it does.
+inline Float4 abs4(Float4 x) {
+  Int4 bits;
+  std::memcpy(&bits, &x, sizeof bits);
+  bits &= 0x7FFFFFFF;
+  std::memcpy(&x, &bits, sizeof x);
+  return x;
+}
+
 struct LaneHit {
   int lane = -1;  ///< the lane of the closest hit (AnyHit: of a hit), −1 for none
   float t = 0.0f, u = 0.0f, v = 0.0f;
@@ -89,35 +103,25 @@ inline LaneHit intersectWatertight4(const WatertightRay& r, const Group& g, floa
 
   LaneHit hit;
   const Int4 zero = (u == 0.0f) | (v == 0.0f) | (w == 0.0f);
-  if (zero[0] | zero[1] | zero[2] | zero[3])
-    return intersectOneByOne<AnyHit>(r, g, tMin, tMax, idAtTMax);
+  if (anyLane(zero)) return intersectOneByOne<AnyHit>(r, g, tMin, tMax, idAtTMax);
   const Int4 outside =
       ((u < 0.0f) | (v < 0.0f) | (w < 0.0f)) & ((u > 0.0f) | (v > 0.0f) | (w > 0.0f));
   const Float4 det = u + v + w;
   const Float4 az = r.sz * a[r.kz], bz = r.sz * b[r.kz], cz = r.sz * c[r.kz];
   const Float4 t = u * az + v * bz + w * cz;
   const Int4 facing = ~outside & (det != 0.0f);
-  if (!(facing[0] | facing[1] | facing[2] | facing[3])) return hit;
+  if (!anyLane(facing)) return hit;
   // Where the scalar test goes to double (a subnormal det or z-distance), so do the four; a
   // z-distance of exactly 0 goes too, so that one comparison of the least of the four values does.
-  const Int4 signBit = Int4{} + static_cast<std::int32_t>(0x80000000u);
-  const auto abs = [&](Float4 x) {
-    Int4 bits;
-    std::memcpy(&bits, &x, 16);
-    bits &= ~signBit;
-    std::memcpy(&x, &bits, 16);
-    return x;
-  };
   const auto least = [](Float4 x, Float4 y) { return x < y ? x : y; };
-  const Float4 smallest = least(least(abs(det), abs(az)), least(abs(bz), abs(cz)));
+  const Float4 smallest = least(least(abs4(det), abs4(az)), least(abs4(bz), abs4(cz)));
   const Int4 subnormal = facing & (smallest < std::numeric_limits<float>::min());
-  if (subnormal[0] | subnormal[1] | subnormal[2] | subnormal[3])
-    return intersectOneByOne<AnyHit>(r, g, tMin, tMax, idAtTMax);
+  if (anyLane(subnormal)) return intersectOneByOne<AnyHit>(r, g, tMin, tMax, idAtTMax);
   // As in the scalar test, the range is checked on the quotient.
   const Float4 rcpDet = 1.0f / det;
   const Float4 tHit = t * rcpDet;
   const Int4 valid = facing & (tHit >= tMin) & (tHit <= tMax);
-  if (!(valid[0] | valid[1] | valid[2] | valid[3])) return hit;
+  if (!anyLane(valid)) return hit;
   float bestT = tMax;
   std::uint32_t bestId = idAtTMax;
   for (int lane = 0; lane < 4; ++lane) {
