@@ -15,7 +15,9 @@ function(kdtrace_test_binary name dir)
   target_compile_definitions(${name} PRIVATE KDTRACE_ASSETS_DIR="${KDTRACE_ASSETS_DIR}"
                                              KDTRACE_TEST_DATA_DIR="${KDTRACE_TEST_DATA_DIR}"
                                              KDTRACE_CLI="$<TARGET_FILE:kdtrace>")
-  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  # Tests of the engine's own pieces include its private headers as "stage/name.h".
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
+                                             ${PROJECT_SOURCE_DIR}/engine/src)
   kdtrace_warnings(${name})
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endfunction()

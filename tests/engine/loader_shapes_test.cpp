@@ -4,9 +4,9 @@
 
 #include <random>
 
-#include "../../engine/src/mesh_utils.h"
-#include "../../engine/src/shapes.h"
 #include "kdtrace/error.h"
+#include "scene/mesh_utils.h"
+#include "scene/shapes.h"
 
 namespace kdtrace {
 namespace {

@@ -6,10 +6,10 @@
 #include <cstring>
 #include <limits>
 
-#include "../../engine/src/adaptive.h"
 #include "kdtrace/error.h"
 #include "kdtrace/render.h"
 #include "kdtrace/scene_geometry.h"
+#include "render/adaptive.h"
 #include "render_test_scene.h"
 
 namespace kdtrace {

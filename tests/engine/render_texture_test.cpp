@@ -1,10 +1,10 @@
 // Bilinear lookup with wrap modes, and the diffuse texture in the shading sum.
 #include <gtest/gtest.h>
 
-#include "../../engine/src/texture_sampling.h"
 #include "kdtrace/render.h"
 #include "kdtrace/scene_geometry.h"
 #include "render_test_scene.h"
+#include "shading/texture_sampling.h"
 
 namespace kdtrace {
 namespace {

@@ -1,5 +1,5 @@
 // The anti-aliasing patterns and the counter-based RNG behind them.
-#include "../../engine/src/sampler.h"
+#include "render/sampler.h"
 
 #include <gtest/gtest.h>
 

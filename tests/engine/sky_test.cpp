@@ -7,13 +7,13 @@
 #include <limits>
 #include <string>
 
-#include "../../engine/src/sky.h"
-#include "../../engine/src/whitted.h"
 #include "kdtrace/image_io.h"
 #include "kdtrace/scene_geometry.h"
 #include "kdtrace/scene_loader.h"
 #include "loader_test_util.h"
+#include "render/whitted.h"
 #include "render_test_scene.h"
+#include "shading/sky.h"
 
 namespace kdtrace {
 namespace {

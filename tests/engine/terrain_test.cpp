@@ -4,10 +4,10 @@
 
 #include <cmath>
 
-#include "../../engine/src/terrain.h"
 #include "kdtrace/image_io.h"
 #include "kdtrace/scene_loader.h"
 #include "loader_test_util.h"
+#include "scene/terrain.h"
 
 namespace kdtrace {
 namespace {

@@ -5,11 +5,11 @@
 #include <cmath>
 #include <fstream>
 
-#include "../../engine/src/procedural_texture.h"
-#include "../../engine/src/texture_sampling.h"
 #include "kdtrace/image_io.h"
 #include "kdtrace/scene_loader.h"
 #include "loader_test_util.h"
+#include "scene/procedural_texture.h"
+#include "shading/texture_sampling.h"
 
 namespace kdtrace {
 namespace {

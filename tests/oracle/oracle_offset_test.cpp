@@ -1,16 +1,16 @@
 // Secondary rays must not re-hit the triangle they leave, at any magnitude. Checked exactly: the
 // float hit point lies within pbrt-v4's bound of the exact plane, the engine's Wächter & Binder
-// origin (engine/src/ray_offset.h) lies strictly on the side the ray leaves to and further from
-// the plane than that bound, and no spawned ray re-hits its own triangle.
+// origin (engine/src/render/ray_offset.h) lies strictly on the side the ray leaves to and further
+// from the plane than that bound, and no spawned ray re-hits its own triangle.
 #include <gtest/gtest.h>
 
 #include <glm/glm.hpp>
 #include <iostream>
 #include <random>
 
-#include "../../engine/src/ray_offset.h"
 #include "exact_oracle.h"
 #include "oracle_check.h"
+#include "render/ray_offset.h"
 
 namespace kdtrace::oracle {
 namespace {

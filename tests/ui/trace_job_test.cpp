@@ -60,8 +60,9 @@ TEST(TraceJob, DeliversEveryPixelOnceAsTilesMatchingTheFinalImage) {
   for (FinishedTile& t : job.takeTiles()) tiles.push_back(std::move(t));
   ASSERT_TRUE(job.completed()) << job.error();
   if (tiles.empty())
-    GTEST_SKIP() << "the renderer does not fill RenderControl::target (engine/src/render.cpp), so "
-                    "tiles cannot stream; the viewer shows the image when the trace completes";
+    GTEST_SKIP()
+        << "the renderer does not fill RenderControl::target (engine/src/render/render.cpp), so "
+           "tiles cannot stream; the viewer shows the image when the trace completes";
   const Image& image = job.result()->image;
   ASSERT_EQ(image.width, 100);
   ASSERT_EQ(image.height, 70);

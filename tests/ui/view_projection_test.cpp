@@ -5,7 +5,7 @@
 #include <gtest/gtest.h>
 #include <glm/glm.hpp>
 
-#include "camera_rays.h"
+#include "render/camera_rays.h"
 
 namespace kdtrace::ui {
 namespace {

@@ -1,4 +1,4 @@
-// GLSL of the OpenGL preview: the tracer's local Whitted/Phong term (engine/src/whitted.cpp)
+// GLSL of the OpenGL preview: the tracer's local Whitted/Phong term (engine/src/render/whitted.cpp)
 // evaluated per fragment, without shadows, reflection or refraction, and encoded to 8-bit sRGB
 // exactly as kdtrace::linearToSrgb8 rounds.
 #pragma once

@@ -52,7 +52,7 @@ SkyPass::~SkyPass() {
 
 void SkyPass::draw(const Camera& camera) const {
   if (sky_.type == Sky::Type::None) return;
-  // The tracer's camera frame (engine/src/camera_rays.cpp).
+  // The tracer's camera frame (engine/src/render/camera_rays.cpp).
   const glm::vec3 forward = glm::normalize(camera.lookAt - camera.position);
   const glm::vec3 right = glm::normalize(glm::cross(forward, camera.up));
   const glm::vec3 up = glm::cross(right, forward);

@@ -1,8 +1,9 @@
-// GLSL of the viewer's sky pass: engine/src/sky.cpp's skyRadiance per pixel of a full-screen
-// triangle, on the tracer's primary-ray direction for that pixel (engine/src/camera_rays.cpp), and
-// encoded to 8-bit sRGB as kdtrace::linearToSrgb8 rounds. The cube map is a GL cube map, whose face
-// selection and (s, t) are the ones sky.cpp writes out (OpenGL 4.6, table 8.19), sampled without
-// seamless filtering (clamped per face, as the tracer does).
+// GLSL of the viewer's sky pass: engine/src/shading/sky.cpp's skyRadiance per pixel of a
+// full-screen triangle, on the tracer's primary-ray direction for that pixel
+// (engine/src/render/camera_rays.cpp), and encoded to 8-bit sRGB as kdtrace::linearToSrgb8 rounds.
+// The cube map is a GL cube map, whose face selection and (s, t) are the ones sky.cpp writes out
+// (OpenGL 4.6, table 8.19), sampled without seamless filtering (clamped per face, as the tracer
+// does).
 #pragma once
 
 namespace kdtrace::ui {

@@ -1,10 +1,10 @@
-#include "sky.h"
+#include "shading/sky.h"
 
 #include <algorithm>
 #include <cmath>
 #include <numbers>
 
-#include "texture_sampling.h"
+#include "shading/texture_sampling.h"
 
 namespace kdtrace {
 

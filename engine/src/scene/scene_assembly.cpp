@@ -1,4 +1,4 @@
-#include "scene_assembly.h"
+#include "scene/scene_assembly.h"
 
 #include <cmath>
 #include <limits>

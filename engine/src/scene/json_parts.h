@@ -5,8 +5,8 @@
 #include <filesystem>
 #include <string>
 
-#include "json_reader.h"
 #include "kdtrace/scene.h"
+#include "scene/json_reader.h"
 
 namespace kdtrace::jsonscene {
 

@@ -1,4 +1,4 @@
-#include "gltf_loader.h"
+#include "scene/gltf_loader.h"
 
 #include <tiny_gltf.h>
 
@@ -11,12 +11,12 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/quaternion.hpp>
 
-#include "gltf_convert.h"
-#include "gltf_file_guard.h"
 #include "kdtrace/error.h"
 #include "kdtrace/image_io.h"
-#include "mesh_file.h"
-#include "scene_assembly.h"
+#include "scene/gltf_convert.h"
+#include "scene/gltf_file_guard.h"
+#include "scene/mesh_file.h"
+#include "scene/scene_assembly.h"
 
 namespace kdtrace {
 namespace {

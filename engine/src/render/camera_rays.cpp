@@ -1,4 +1,4 @@
-#include "camera_rays.h"
+#include "render/camera_rays.h"
 
 #include <cmath>
 

@@ -1,4 +1,4 @@
-#include "obj_loader.h"
+#include "scene/obj_loader.h"
 
 #include <tiny_obj_loader.h>
 
@@ -10,7 +10,7 @@
 #include <unordered_map>
 
 #include "kdtrace/error.h"
-#include "scene_assembly.h"
+#include "scene/scene_assembly.h"
 
 namespace kdtrace {
 namespace {

@@ -1,4 +1,4 @@
-#include "gltf_file_guard.h"
+#include "scene/gltf_file_guard.h"
 
 #include <cctype>
 #include <cstdio>

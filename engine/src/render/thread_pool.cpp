@@ -1,4 +1,4 @@
-#include "thread_pool.h"
+#include "render/thread_pool.h"
 
 #include <algorithm>
 #include <exception>

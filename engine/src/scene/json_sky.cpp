@@ -1,8 +1,8 @@
 #include <array>
 
-#include "json_parts.h"
 #include "kdtrace/image_io.h"
-#include "scene_assembly.h"
+#include "scene/json_parts.h"
+#include "scene/scene_assembly.h"
 
 namespace kdtrace::jsonscene {
 namespace {

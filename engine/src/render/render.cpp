@@ -6,12 +6,12 @@
 #include <limits>
 #include <string>
 
-#include "adaptive.h"
-#include "camera_rays.h"
 #include "kdtrace/error.h"
-#include "sampler.h"
-#include "thread_pool.h"
-#include "whitted.h"
+#include "render/adaptive.h"
+#include "render/camera_rays.h"
+#include "render/sampler.h"
+#include "render/thread_pool.h"
+#include "render/whitted.h"
 
 namespace kdtrace {
 namespace {

@@ -3,12 +3,12 @@
 #include <algorithm>
 #include <cctype>
 
-#include "gltf_loader.h"
 #include "kdtrace/error.h"
-#include "mesh_file.h"
-#include "obj_loader.h"
-#include "scene_assembly.h"
-#include "scene_json.h"
+#include "scene/gltf_loader.h"
+#include "scene/mesh_file.h"
+#include "scene/obj_loader.h"
+#include "scene/scene_assembly.h"
+#include "scene/scene_json.h"
 
 namespace kdtrace {
 

@@ -1,4 +1,4 @@
-#include "texture_sampling.h"
+#include "shading/texture_sampling.h"
 
 #include <cmath>
 

@@ -1,4 +1,4 @@
-#include "mesh_utils.h"
+#include "scene/mesh_utils.h"
 
 #include <cmath>
 

@@ -1,4 +1,4 @@
-#include "procedural_texture.h"
+#include "scene/procedural_texture.h"
 
 #include <string>
 

@@ -1,4 +1,4 @@
-#include "shapes.h"
+#include "scene/shapes.h"
 
 #include <cmath>
 #include <numbers>

@@ -1,11 +1,11 @@
-#include "whitted.h"
+#include "render/whitted.h"
 
 #include <cmath>
 #include <limits>
 
-#include "ray_offset.h"
-#include "sky.h"
-#include "texture_sampling.h"
+#include "render/ray_offset.h"
+#include "shading/sky.h"
+#include "shading/texture_sampling.h"
 
 namespace kdtrace {
 namespace {

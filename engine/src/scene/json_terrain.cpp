@@ -1,10 +1,10 @@
 #include <algorithm>
 #include <cctype>
 
-#include "json_parts.h"
 #include "kdtrace/image_io.h"
-#include "scene_assembly.h"
-#include "terrain.h"
+#include "scene/json_parts.h"
+#include "scene/scene_assembly.h"
+#include "scene/terrain.h"
 
 namespace kdtrace::jsonscene {
 namespace {

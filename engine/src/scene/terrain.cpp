@@ -1,4 +1,4 @@
-#include "terrain.h"
+#include "scene/terrain.h"
 
 #include <algorithm>
 #include <cmath>

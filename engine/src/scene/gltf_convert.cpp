@@ -1,4 +1,4 @@
-#include "gltf_convert.h"
+#include "scene/gltf_convert.h"
 
 #include <algorithm>
 #include <array>

@@ -1,4 +1,4 @@
-#include "scene_json.h"
+#include "scene/scene_json.h"
 
 #include <nlohmann/json.hpp>
 
@@ -11,14 +11,14 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
-#include "json_parts.h"
-#include "json_reader.h"
 #include "kdtrace/error.h"
-#include "mesh_file.h"
-#include "mesh_utils.h"
-#include "procedural_texture.h"
-#include "scene_assembly.h"
-#include "shapes.h"
+#include "scene/json_parts.h"
+#include "scene/json_reader.h"
+#include "scene/mesh_file.h"
+#include "scene/mesh_utils.h"
+#include "scene/procedural_texture.h"
+#include "scene/scene_assembly.h"
+#include "scene/shapes.h"
 
 namespace kdtrace {
 namespace {

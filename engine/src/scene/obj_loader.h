@@ -4,7 +4,7 @@
 #include <filesystem>
 
 #include "kdtrace/scene.h"
-#include "mesh_utils.h"
+#include "scene/mesh_utils.h"
 
 namespace kdtrace {
 
