@@ -2,16 +2,16 @@
 // over kLanes rays, with an interior step that does not branch on the plane test.
 //
 // A single incoherent ray spends most of its time on mispredicted branches: which child comes
-// first, whether each is visited, whether the node has one child or two (docs/kdtree.md, session
-// 5). Written without those branches, one ray's step waits for its whole chain of dependent work
-// instead (the node's load, the plane distance, the comparisons, the choice of the next node), and
-// single rays measured no faster. Several rays stepped in turn give the processor independent
-// chains to overlap, as Aila & Laine's "persistent threads" do on a GPU ("Understanding the
-// Efficiency of Ray Traversal on GPUs", HPG 2009) and as software pipelining does for pointer
-// chasing. Each ray visits the same nodes in the same order and tests the same triangles against
-// the same closest hit as in traversal.cpp, so the hits are the same bits. Runs of four coherent
-// rays (a camera's, through neighbouring pixels) are traced as packets instead
-// (traversal_packet.h), which share the walk.
+// first, whether each is visited, whether the node has one child or two
+// (docs/kdtree-experiments.md, "Where the time goes"). Written without those branches, one ray's
+// step waits for its whole chain of dependent work instead (the node's load, the plane distance,
+// the comparisons, the choice of the next node), and single rays measured no faster. Several rays
+// stepped in turn give the processor independent chains to overlap, as Aila & Laine's "persistent
+// threads" do on a GPU ("Understanding the Efficiency of Ray Traversal on GPUs", HPG 2009) and as
+// software pipelining does for pointer chasing. Each ray visits the same nodes in the same order
+// and tests the same triangles against the same closest hit as in traversal.cpp, so the hits are
+// the same bits. Runs of four coherent rays (a camera's, through neighbouring pixels) are traced as
+// packets instead (traversal_packet.h), which share the walk.
 #include <algorithm>
 #include <bit>
 #include <cmath>
@@ -34,8 +34,8 @@ namespace {
 using detail::kStackSize;
 using detail::kWiden;
 /// Rays in flight per thread. Four already give the processor enough independent work (1, 2, 4, 8
-/// and 16 traced random rays at 0.87, 1.25 and 1.36–1.38× the single-ray speed, docs/kdtree.md);
-/// eight leave room for a core with a larger reorder window.
+/// and 16 traced random rays at 0.87, 1.25 and 1.36–1.38× the single-ray speed; docs/kdtree.md,
+/// "Internal constants"); eight leave room for a core with a larger reorder window.
 constexpr int kLanes = 8;
 
 struct StackEntry {
@@ -288,7 +288,7 @@ class Stream {
 
 /// Whether most of the first 64 runs of four queries form packets: only then does the stream look
 /// for them. The check on every fourth query, small as it is, cost incoherent streams 3–6%
-/// (docs/kdtree.md, session 8); a mixed stream gets the answers right either way.
+/// (docs/kdtree-experiments.md, "Packets"); a mixed stream gets the answers right either way.
 bool mostlyPackets(std::span<const RayQuery> queries) {
   const std::size_t runs = std::min<std::size_t>(64, queries.size() / 4);
   std::size_t packets = 0;

@@ -1,9 +1,10 @@
 // The reported t, as a float, is what the query's interval and the "closest" of closest hit are
-// about. Until session 4 the watertight test checked the range by comparing t·det with tMax·|det|
-// before dividing, and the rounding of the two sides let through hits whose t, once divided, lay
-// an ulp outside [tMin, tMax]: a brute-force loop that narrows tMax to each hit then kept a later
-// triangle an ulp farther than an earlier one. Coplanar overlapping faces (a box standing on a
-// floor) turn that ulp into a different surface, and so into a different colour.
+// about. The watertight test once checked the range by comparing t·det with tMax·|det|
+// before dividing (docs/kdtree.md, "The order of closest hits"), and the rounding of the two sides
+// let through hits whose t, once divided, lay an ulp outside [tMin, tMax]: a brute-force loop that
+// narrows tMax to each hit then kept a later triangle an ulp farther than an earlier one. Coplanar
+// overlapping faces (a box standing on a floor) turn that ulp into a different surface, and so into
+// a different colour.
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -19,16 +19,10 @@ namespace kdt {
 
 /// Every tunable of the build, with its default and the reason for it.
 struct Config {
-  /// Cost of one traversal step relative to one ray/triangle test. Only the ratio matters (every
-  /// decision compares costs in the same units). Wald & Havran use K_T : K_I = 15 : 20, pbrt-v3
-  /// 1 : 80; both give trees that keep splitting the cells around mesh vertices to the depth
-  /// limit (8.6 nodes and 5.7 leaf references per triangle on 15 bunnies). Here a node visit is
-  /// mostly a cache miss and a leaf's triangles are tested four at a time, so a triangle test is
-  /// the cheaper of the two. 5 : 1 traced random and shadow rays 0–15% faster than 3 : 1 on the
-  /// bunny and the 1M grid. 6 : 1 against 5 : 1: the 1M grid builds 9% faster and traces all
-  /// three kinds of rays 1–4% faster; the bunny and smaller meshes trace primary rays 1–5%
-  /// slower, random and shadow rays within 1%. 7 : 1 costs primary rays up to 9%
-  /// (docs/kdtree.md).
+  /// Cost of one traversal step relative to one ray/triangle test; only the ratio matters. A leaf's
+  /// triangles are tested four at a time, so a triangle test is the cheaper of the two. 6 : 1
+  /// builds the 1M grid 9% faster than 5 : 1 at about the same ray speed; 7 : 1 costs primary
+  /// rays up to 9% (docs/kdtree.md, "Config").
   float traversalCost = 6.0f;
   float intersectionCost = 1.0f;
   /// Bonus for a split with an empty side (Wald & Havran's λ = 1 − emptyBonus, pbrt-v3's
@@ -42,14 +36,12 @@ struct Config {
   int threads = 0;
   /// Nodes with more triangles than this choose their plane among `bins` − 1 evenly spaced
   /// candidates per axis by min-max binning (Shevtsov, Soupikov & Kapustin 2007) instead of the
-  /// exact sweep over every triangle's bounds, and need no sorted event lists. Binning only
-  /// estimates the SAH, so it is kept to the large upper nodes, where the exact planes are dense
-  /// anyway. 64: on the 1M grid, one thread, the build took 1,258–1,268 ms against 1,336–1,368
-  /// at 256 for an SAH cost 0.7% higher, and rays traced within 1% (docs/kdtree.md); 32 and 16
-  /// built no faster, nor did 32 once the sweep was cheaper (session 5).
+  /// exact sweep, and need no sorted event lists. Binning only estimates the SAH, so it is kept to
+  /// the large upper nodes. 64 builds the 1M grid faster than 256 at an SAH cost 0.7% higher;
+  /// 32 and 16 build no faster (docs/kdtree.md, "Config").
   std::size_t binnedAbove = 64;
   /// Bins per axis for binned nodes, clamped to 2..256. Shevtsov et al. use 32; on 1M triangles
-  /// 64 gave a lower SAH cost in the same build time (docs/kdtree.md).
+  /// 64 gave a lower SAH cost in the same build time (docs/kdtree.md, "Config").
   int bins = 64;
   /// Which ray/triangle test the queries use.
   TriangleTest triangleTest = TriangleTest::Watertight;
@@ -87,7 +79,8 @@ struct LeafTriangle {
 /// LargeAllocator, except that an element constructed without arguments is left unwritten (an
 /// aggregate of floats and an integer needs no constructor to exist), so that resize() touches no
 /// memory and the build's threads fill, and first touch, their own parts of the array at once:
-/// page faults are most of the cost of writing a fresh 40 MB array (docs/kdtree.md).
+/// page faults are most of the cost of writing a fresh 40 MB array (docs/kdtree.md, "The
+/// finishing pass").
 template <typename T>
 struct NoInitAllocator : LargeAllocator<T> {
   NoInitAllocator() = default;

@@ -1,11 +1,9 @@
 // Memory for the tree's large arrays (the build's stacks, the node array, the stored triangles):
 // on Linux, blocks of 2 MiB and more are aligned to 2 MiB and marked for transparent huge pages
-// (madvise MADV_HUGEPAGE), elsewhere and below that size they come from operator new. Writing
-// fresh memory is page faults, about 10 µs per 4 KiB page on the machines measured, and a 1M
-// triangle build first touches about 85 MB: one fault per 2 MiB instead of per 4 KiB took the
-// first one-thread build in a process from 1.65–1.68 to 1.47–1.49 s, and later ones from
-// 1.52–1.62 to 1.38–1.43 s (docs/kdtree.md, session 4). Embree's allocator does the same. The
-// system call stays in the .cpp file, so this header needs the standard library only.
+// (madvise MADV_HUGEPAGE), elsewhere and below that size they come from operator new. A build
+// writes mostly fresh memory, and one page fault per 2 MiB instead of per 4 KiB made it about 10%
+// faster (docs/kdtree.md, "Page faults and huge pages"). The system call stays in the .cpp file,
+// so this header needs the standard library only.
 #pragma once
 
 #include <cstddef>

@@ -28,7 +28,7 @@ struct WatertightRay {
 
   explicit WatertightRay(const Ray& ray) : org(ray.org), dir(ray.dir) {
     // Without branches: on incoherent rays each of these comparisons is a coin toss to the branch
-    // predictor (docs/kdtree.md, session 7).
+    // predictor (docs/kdtree.md, "The watertight test").
     const float d[3] = {ray.dir.x, ray.dir.y, ray.dir.z};
     const float ax = std::fabs(d[0]), ay = std::fabs(d[1]), az = std::fabs(d[2]);
     const int xy = ax > ay, xz = ax > az, yz = ay > az;
