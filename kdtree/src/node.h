@@ -6,7 +6,7 @@
 // child below the split is always the next node, so it needs no index.
 //
 // An interior node one of whose children is an empty leaf stores that leaf as a flag instead of a
-// node (kdtree/src/fold_empty_leaves.h): its only child is then the next node, whichever side it
+// node (kdtree/src/finish_tree.h): its only child is then the next node, whichever side it
 // is on, and the payload says which side is empty. Payloads 0 and 1 are free for this because a
 // real child above is never node 0 or 1 (it follows the root and the child below).
 //
