@@ -55,21 +55,27 @@ void checkImageMemory(int width, int height, bool aovs, bool exr) {
 }
 
 void printSummary(const Scene& scene, const SceneGeometry& geometry, const RenderResult& result,
-                  int threads, const std::string& output) {
+                  int threads, float minWeight, const std::string& output) {
   const RayCounts& r = result.rays;
+  const std::string minWeightNote =
+      minWeight > 0.0f ? ", or of path weight below " + std::to_string(minWeight) : "";
   std::fprintf(
       stderr,
       "scene:     %s\n"
       "triangles: %zu (%zu degenerate dropped at load)\n"
       "accel:     %s, built in %.3f s\n"
       "render:    %dx%d, %.3f s on %d threads, %.2f Mrays/s\n"
-      "rays:      %llu primary, %llu shadow, %llu reflection, %llu refraction\n",
+      "rays:      %llu primary, %llu shadow, %llu reflection, %llu refraction\n"
+      "skipped:   %llu shadow, %llu reflection, %llu refraction (could not change the image%s)\n",
       scene.source.string().c_str(), geometry.triangleCount(),
       scene.loadStats.degenerateTrianglesDropped, geometry.accelerator().name().c_str(),
       geometry.accelerator().buildSeconds(), result.image.width, result.image.height,
       result.seconds, threads, result.seconds > 0 ? double(r.total()) / result.seconds * 1e-6 : 0.0,
       static_cast<unsigned long long>(r.primary), static_cast<unsigned long long>(r.shadow),
-      static_cast<unsigned long long>(r.reflection), static_cast<unsigned long long>(r.refraction));
+      static_cast<unsigned long long>(r.reflection), static_cast<unsigned long long>(r.refraction),
+      static_cast<unsigned long long>(r.skipped.shadow),
+      static_cast<unsigned long long>(r.skipped.reflection),
+      static_cast<unsigned long long>(r.skipped.refraction), minWeightNote.c_str());
   std::printf("wrote %s\n", output.c_str());
 }
 
@@ -131,7 +137,7 @@ int runRender(const RenderArgs& args) {
 
   const int threads = settings.threads > 0 ? settings.threads
                                            : static_cast<int>(std::thread::hardware_concurrency());
-  printSummary(scene, geometry, result, threads, out.string());
+  printSummary(scene, geometry, result, threads, settings.minWeight, out.string());
   // A Ctrl-C that came after the last tile did not stop the (complete) image from being written.
   return interrupt.interrupted() ? kInterruptedExitCode : 0;
 }

@@ -34,6 +34,11 @@ void addRenderSettingsOptions(CLI::App& cmd, RenderSettings& s) {
   cmd.add_option("--height", s.height, "Image height (default: the scene camera's)")
       ->check(CLI::Range(1, kMaxImageSide));
   cmd.add_option("--seed", s.seed, "Seed of the per-pixel sample sequences")->capture_default_str();
+  // Checked by render(), which names the option: CLI11's range check lets NaN through.
+  cmd.add_option("--min-weight", s.minWeight,
+                 "Skip reflection/refraction rays whose path weight (product of k_r, k_t) is below "
+                 "this in every channel, in [0, 1]; 0 is exact")
+      ->capture_default_str();
 }
 
 void addAcceleratorOptions(CLI::App& cmd, AcceleratorChoice& c) {

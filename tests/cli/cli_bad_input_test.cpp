@@ -64,6 +64,9 @@ TEST(CliBadInput, AbsurdOptionsAreNamed) {
   expectRefused(dir, "render " + mesh + " --width 200000 --height 200000", "width");
   expectRefused(dir, "render " + mesh + " --threads -3", "threads");
   expectRefused(dir, "render " + mesh + " --aa sobolish", "aa");
+  expectRefused(dir, "render " + mesh + " --min-weight -0.5", "--min-weight");
+  expectRefused(dir, "render " + mesh + " --min-weight nan", "--min-weight");
+  expectRefused(dir, "render " + mesh + " --min-weight 1.5", "--min-weight");
 }
 
 TEST(CliBadInput, UnknownOutputFormatIsNamed) {

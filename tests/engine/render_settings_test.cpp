@@ -54,6 +54,9 @@ TEST(RenderSettingsValidation, AbsurdSettingsThrowInputErrorNamingTheOption) {
       {"--depth", with([](RenderSettings& s) { s.maxDepth = 65; })},
       {"--threads", with([](RenderSettings& s) { s.threads = -2; })},
       {"--tile-size", with([](RenderSettings& s) { s.tileSize = 0; })},
+      {"--min-weight", with([](RenderSettings& s) { s.minWeight = -0.1f; })},
+      {"--min-weight", with([](RenderSettings& s) { s.minWeight = std::nanf(""); })},
+      {"--min-weight", with([](RenderSettings& s) { s.minWeight = 1.5f; })},
   };
   for (const BadSetting& c : cases) {
     try {

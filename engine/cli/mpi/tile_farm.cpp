@@ -153,7 +153,7 @@ void serve(const Bands& bands, int ranks, Assembly& a, MPI_Comm comm) {
                                  " sent a band of the wrong size");
       pasteBand(a.image, band, message.data() + sizeof h);
       const std::lock_guard lock(a.raysMutex);
-      a.rays += RayCounts{h.primary, h.shadow, h.reflection, h.refraction};
+      a.rays += RayCounts{h.primary, h.shadow, h.reflection, h.refraction, {}};
     }
     int unit = a.next.fetch_add(1);
     if (unit >= bands.count) unit = -1, --active;

@@ -49,16 +49,36 @@ struct RenderSettings {
   /// Empty: the whole image. Otherwise only the tiles meeting this rectangle are rendered (clipped
   /// to it) and every pixel outside stays 0: one work unit of a render farm (docs/cluster.md).
   TileRect crop{0, 0, 0, 0};
+  /// Reflection and refraction rays whose path weight (the product of the k_r / k_t along the
+  /// path) is below this in every channel are not traced: faster, and no longer exact. In [0, 1];
+  /// 0 traces every ray that can change the image.
+  float minWeight = 0.0f;
+  /// false: also trace the rays whose contribution is exactly zero (shadow rays of a light that
+  /// adds nothing, secondary rays of path weight zero). The image is the same either way; the
+  /// comparison is what shows it.
+  bool skipZeroContribution = true;
+};
+
+/// Rays the integrator decided not to trace: those whose contribution is exactly zero, and with
+/// RenderSettings::minWeight those whose path weight is below it. What a skipped ray would have
+/// spawned is neither traced nor counted.
+struct SkippedRays {
+  std::uint64_t shadow = 0, reflection = 0, refraction = 0;
+  std::uint64_t total() const { return shadow + reflection + refraction; }
 };
 
 struct RayCounts {
   std::uint64_t primary = 0, shadow = 0, reflection = 0, refraction = 0;
+  SkippedRays skipped;  ///< not in total(): these were not traced
   std::uint64_t total() const { return primary + shadow + reflection + refraction; }
   RayCounts& operator+=(const RayCounts& o) {
     primary += o.primary;
     shadow += o.shadow;
     reflection += o.reflection;
     refraction += o.refraction;
+    skipped.shadow += o.skipped.shadow;
+    skipped.reflection += o.skipped.reflection;
+    skipped.refraction += o.skipped.refraction;
     return *this;
   }
 };

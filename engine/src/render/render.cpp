@@ -39,6 +39,8 @@ void validate(const RenderSettings& s, int width, int height) {
     throw InputError("--threads", "must be in [0, 4096], got " + std::to_string(s.threads));
   if (s.tileSize < 1 || s.tileSize > 4096)
     throw InputError("--tile-size", "must be in [1, 4096], got " + std::to_string(s.tileSize));
+  if (!(s.minWeight >= 0.0f && s.minWeight <= 1.0f))
+    throw InputError("--min-weight", "must be in [0, 1], got " + std::to_string(s.minWeight));
 }
 
 struct TileGrid {
@@ -162,7 +164,8 @@ RenderResult render(const Scene& scene, const SceneGeometry& geometry,
   const std::vector<TileRect> tiles = tilesToRender(grid, settings.crop);
   const int tileCount = int(tiles.size());
   const int threads = resolveThreadCount(settings.threads, tileCount);
-  const WhittedIntegrator integrator(scene, geometry, settings.maxDepth);
+  const WhittedIntegrator integrator(scene, geometry, settings.maxDepth,
+                                     {settings.skipZeroContribution, settings.minWeight});
   const TileRenderer renderer{scene, geometry, settings, frame, integrator, control, image};
   std::vector<RayCounts> perThread(static_cast<std::size_t>(threads));
   std::atomic<int> tilesDone{0};

@@ -30,19 +30,20 @@ bool refractDirection(glm::vec3 d, glm::vec3 n, float eta, glm::vec3& out) {
 }
 
 WhittedIntegrator::WhittedIntegrator(const Scene& scene, const SceneGeometry& geometry,
-                                     int maxDepth)
-    : scene_(scene), geometry_(geometry), maxDepth_(maxDepth) {}
+                                     int maxDepth, RaySkipping skipping)
+    : scene_(scene), geometry_(geometry), maxDepth_(maxDepth), skipping_(skipping) {}
 
-glm::vec3 WhittedIntegrator::trace(const kdt::Ray& ray, int depth, RayCounts& counts) const {
+glm::vec3 WhittedIntegrator::trace(const kdt::Ray& ray, int depth, RayCounts& counts,
+                                   const PathWeight& weight) const {
   const kdt::Hit hit =
       geometry_.accelerator().intersect(ray, 0.0f, std::numeric_limits<float>::infinity());
   if (!hit.valid())
     return skyRadiance(scene_.sky, scene_.background, {ray.dir.x, ray.dir.y, ray.dir.z});
-  return shade(geometry_.surface(hit), {ray.dir.x, ray.dir.y, ray.dir.z}, depth, counts);
+  return shade(geometry_.surface(hit), {ray.dir.x, ray.dir.y, ray.dir.z}, depth, counts, weight);
 }
 
 glm::vec3 WhittedIntegrator::shade(const SurfaceHit& hit, glm::vec3 dir, int depth,
-                                   RayCounts& counts) const {
+                                   RayCounts& counts, const PathWeight& weight) const {
   const Material& m = *hit.material;
   // Shade the side the ray arrives from.
   const glm::vec3 n =
@@ -70,25 +71,41 @@ glm::vec3 WhittedIntegrator::shade(const SurfaceHit& hit, glm::vec3 dir, int dep
     if (through && glm::dot(refracted, ng) >= 0.0f)
       through = refractDirection(dir, ng, eta, refracted);
     if (through) {
-      ++counts.refraction;
-      colour += m.kt * spawn(hit, refracted, depth, counts);
+      if (const PathWeight w = weight.times(m.kt); worthTracing(w)) {
+        ++counts.refraction;
+        colour += m.kt * spawn(hit, refracted, depth, w, counts);
+      } else {
+        ++counts.skipped.refraction;
+      }
     } else {
       reflectWeight += m.kt;  // total internal reflection
     }
   }
   if (anyPositive(reflectWeight)) {
-    ++counts.reflection;
-    glm::vec3 reflected = reflectDirection(dir, n);
-    if (glm::dot(reflected, ng) <= 0.0f) reflected = reflectDirection(dir, ng);
-    colour += reflectWeight * spawn(hit, reflected, depth, counts);
+    if (const PathWeight w = weight.times(reflectWeight); worthTracing(w)) {
+      ++counts.reflection;
+      glm::vec3 reflected = reflectDirection(dir, n);
+      if (glm::dot(reflected, ng) <= 0.0f) reflected = reflectDirection(dir, ng);
+      colour += reflectWeight * spawn(hit, reflected, depth, w, counts);
+    } else {
+      ++counts.skipped.reflection;
+    }
   }
   return colour;
 }
 
+bool WhittedIntegrator::worthTracing(const PathWeight& w) const {
+  // A channel whose path has a zero factor gets 0 · (finite radiance) = 0 whatever this ray
+  // brings back; with no live channel the ray cannot change the pixel.
+  if (skipping_.zeroContribution && !(w.live.x || w.live.y || w.live.z)) return false;
+  const float minW = skipping_.minWeight;
+  return !(w.product.x < minW && w.product.y < minW && w.product.z < minW);
+}
+
 glm::vec3 WhittedIntegrator::spawn(const SurfaceHit& hit, glm::vec3 dir, int depth,
-                                   RayCounts& counts) const {
+                                   const PathWeight& weight, RayCounts& counts) const {
   const glm::vec3 org = offsetRayOrigin(hit.position, hit.geometricNormal, hit.magnitude, dir);
-  return trace({toKdt(org), toKdt(dir)}, depth + 1, counts);
+  return trace({toKdt(org), toKdt(dir)}, depth + 1, counts, weight);
 }
 
 glm::vec3 WhittedIntegrator::directLight(const SurfaceHit& hit, glm::vec3 n, glm::vec3 toViewer,
@@ -114,10 +131,18 @@ glm::vec3 WhittedIntegrator::directLight(const SurfaceHit& hit, glm::vec3 n, glm
     const glm::vec3 l = glm::normalize(toLight);
     const float cosTheta = glm::dot(n, l);
     if (!(cosTheta > 0.0f) || glm::dot(hit.geometricNormal, l) * viewerSide <= 0.0f) continue;
-    if (!unoccluded(hit, toLight, tMax, counts)) continue;
     const glm::vec3 r = reflectDirection(-l, n);
     const float rv = std::max(0.0f, glm::dot(r, toViewer));
-    sum += intensity * (kd * cosTheta + m.ks * std::pow(rv, m.shininess));
+    const glm::vec3 term = intensity * (kd * cosTheta + m.ks * std::pow(rv, m.shininess));
+    // sum starts at +0 and adds non-negative terms, so it is never -0 and adding an exact zero
+    // (k_d = k_s = 0, zero intensity, no highlight on a purely specular surface) leaves it
+    // bit-identical: the shadow ray could not change the image. A NaN term is not == 0.
+    if (skipping_.zeroContribution && term == glm::vec3(0.0f)) {
+      ++counts.skipped.shadow;
+      continue;
+    }
+    if (!unoccluded(hit, toLight, tMax, counts)) continue;
+    sum += term;
   }
   return sum;
 }

@@ -18,27 +18,56 @@
 
 namespace kdtrace {
 
+/// Which rays the integrator leaves untraced (RenderSettings::skipZeroContribution, minWeight).
+struct RaySkipping {
+  bool zeroContribution = true;
+  float minWeight = 0.0f;
+};
+
+/// The weight a ray's radiance gets in its pixel: the product of the k_r / k_t along its path,
+/// and per channel whether none of them was exactly zero. A channel with a zero factor adds
+/// exactly nothing whatever the ray brings back (radiance is finite and non-negative), which the
+/// product alone cannot tell from an underflow.
+struct PathWeight {
+  glm::vec3 product{1.0f};
+  glm::bvec3 live{true};
+
+  PathWeight times(glm::vec3 w) const {
+    return {product * w,
+            glm::bvec3(live.x && w.x != 0.0f, live.y && w.y != 0.0f, live.z && w.z != 0.0f)};
+  }
+};
+
 class WhittedIntegrator {
  public:
   /// Keeps references; both must outlive the integrator. maxDepth 0 traces primary rays only.
-  WhittedIntegrator(const Scene& scene, const SceneGeometry& geometry, int maxDepth);
+  WhittedIntegrator(const Scene& scene, const SceneGeometry& geometry, int maxDepth,
+                    RaySkipping skipping = {});
 
-  /// Radiance along `ray` (unit direction), which is at recursion depth `depth` (0: primary).
-  /// Counts the shadow, reflection and refraction rays it spawns; the caller counts `ray` itself.
-  glm::vec3 trace(const kdt::Ray& ray, int depth, RayCounts& counts) const;
+  /// Radiance along `ray` (unit direction), which is at recursion depth `depth` (0: primary) and
+  /// reaches its pixel with `weight`. Counts the shadow, reflection and refraction rays it spawns
+  /// and those it skips; the caller counts `ray` itself.
+  glm::vec3 trace(const kdt::Ray& ray, int depth, RayCounts& counts,
+                  const PathWeight& weight = {}) const;
 
   /// The shaded colour of a known hit seen along unit direction `dir`.
-  glm::vec3 shade(const SurfaceHit& hit, glm::vec3 dir, int depth, RayCounts& counts) const;
+  glm::vec3 shade(const SurfaceHit& hit, glm::vec3 dir, int depth, RayCounts& counts,
+                  const PathWeight& weight = {}) const;
 
  private:
   glm::vec3 directLight(const SurfaceHit& hit, glm::vec3 n, glm::vec3 toViewer, glm::vec3 kd,
                         RayCounts& counts) const;
   bool unoccluded(const SurfaceHit& hit, glm::vec3 toLight, float tMax, RayCounts& counts) const;
-  glm::vec3 spawn(const SurfaceHit& hit, glm::vec3 dir, int depth, RayCounts& counts) const;
+  glm::vec3 spawn(const SurfaceHit& hit, glm::vec3 dir, int depth, const PathWeight& weight,
+                  RayCounts& counts) const;
+  /// Whether a secondary ray of this path weight can change the image (or, with a minimum
+  /// weight, matters enough).
+  bool worthTracing(const PathWeight& weight) const;
 
   const Scene& scene_;
   const SceneGeometry& geometry_;
   int maxDepth_;
+  RaySkipping skipping_;
 };
 
 /// Mirror reflection of direction `d` about unit normal `n`.
