@@ -10,11 +10,13 @@
 #include "interrupt.h"
 #include "kdtrace/error.h"
 #include "kdtrace/image_io.h"
+#include "kdtrace/progressive.h"
 #include "kdtrace/render.h"
 #include "kdtrace/scene_loader.h"
 #include "progress.h"
 #include "scene_options.h"
 #include "tiles.h"
+#include "time_limit.h"
 
 namespace kdtrace::cli {
 namespace {
@@ -26,6 +28,9 @@ struct RenderArgs {
   AcceleratorChoice accel;
   bool savePartial = false;
   WorkUnitArgs unit;  ///< --tile / --crop: render one part of the image
+  double timeLimit = 0.0;
+  bool timeLimited = false;  ///< --time-limit given
+  bool sppGiven = false;     ///< --spp given (with --time-limit, unset means "until the limit")
 };
 
 void checkOutputPath(const std::filesystem::path& out) {
@@ -95,8 +100,31 @@ int finishInterrupted(const RenderArgs& args, RenderResult& result, const Finish
   return kInterruptedExitCode;
 }
 
+/// --time-limit: progressive passes; Ctrl-C keeps the finished passes only with --save-partial.
+int runTimed(const RenderArgs& args, const Scene& scene, const SceneGeometry& geometry,
+             const RenderSettings& settings, InterruptScope& interrupt) {
+  interrupt.renderStarts();
+  TimedRender timed = renderForTime(scene, geometry, settings, args.timeLimit, &interrupt.flag());
+  if (timed.result.cancelled && !args.savePartial) {
+    std::fprintf(stderr, "kdtrace: interrupted, no output written (--save-partial keeps passes)\n");
+    return kInterruptedExitCode;
+  }
+  {
+    const AbortCleanup cleanup(args.output);
+    writeRenderOutput(args.output, timed.result.image, settings.crop);
+  }
+  const int threads = settings.threads > 0 ? settings.threads
+                                           : static_cast<int>(std::thread::hardware_concurrency());
+  printSummary(scene, geometry, timed.result, threads, settings.minWeight, args.output);
+  std::fprintf(stderr, "samples:   %d per pixel%s of %d, in %d passes (--time-limit %g s)\n",
+               timed.samplesDone, settings.aa == AaPattern::Adaptive ? " at most" : "",
+               settings.spp, timed.passes, args.timeLimit);
+  return interrupt.interrupted() ? kInterruptedExitCode : 0;
+}
+
 int runRender(const RenderArgs& args) {
   InterruptScope interrupt;
+  if (args.timeLimited) checkTimeLimit(args.timeLimit);
   const std::filesystem::path out = args.output;
   checkOutputPath(out);
   const bool exr = out.extension() == ".exr";
@@ -104,6 +132,7 @@ int runRender(const RenderArgs& args) {
     throw InputError(out.string(), "a --tile/--crop part is written as .exr (float, exact)");
   RenderSettings settings = args.settings;
   settings.aovs = settings.aovs && exr;
+  if (args.timeLimited && !args.sppGiven) settings.spp = kMaxSamplesPerPixel;
   if (settings.width > 0 && settings.height > 0) {
     checkImageMemory(settings.width, settings.height, settings.aovs, exr);
     // A bad --tile/--crop fails before the scene loads when the size is known already.
@@ -117,6 +146,7 @@ int runRender(const RenderArgs& args) {
   checkImageMemory(width, height, settings.aovs, exr);
   settings.crop = resolveWorkUnit(args.unit, width, height, settings.tileSize);
   const SceneGeometry geometry(scene, args.accel.options(args.settings.threads));
+  if (args.timeLimited) return runTimed(args, scene, geometry, settings, interrupt);
 
   FinishedTiles tiles;
   Progress progress;
@@ -159,7 +189,13 @@ void addRenderCommand(CLI::App& app) {
   addWorkUnitOptions(*cmd, args->unit);
   cmd->add_flag("--save-partial", args->savePartial,
                 "On Ctrl-C, write the finished tiles (the rest black) instead of nothing");
-  cmd->callback([args] {
+  CLI::Option* timeLimit = cmd->add_option(
+      "--time-limit", args->timeLimit,
+      "Trace progressive passes for this many seconds (from the first pass), or until --spp; "
+      "without --spp, until the limit. The image holds the finished passes");
+  cmd->callback([args, cmd, timeLimit] {
+    args->timeLimited = timeLimit->count() > 0;
+    args->sppGiven = cmd->get_option("--spp")->count() > 0;
     // main() knows only exit codes 0, 1 and 2; an interrupted render ends here with 130.
     if (const int code = runRender(*args); code != 0) std::exit(code);
   });
