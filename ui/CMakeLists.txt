@@ -3,7 +3,8 @@
 # message when any of them is missing, so that the rest of the project builds without them.
 
 add_library(kdtrace_viewer_core STATIC
-  viewer_state.cpp trace_job.cpp orbit_camera.cpp view_projection.cpp)
+  viewer_state.cpp trace_job.cpp orbit_camera.cpp view_projection.cpp live_schedule.cpp
+  live_job.cpp)
 target_include_directories(kdtrace_viewer_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(kdtrace_viewer_core PUBLIC kdtrace_engine)
 kdtrace_warnings(kdtrace_viewer_core)

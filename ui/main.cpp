@@ -45,6 +45,13 @@ void addOptions(CLI::App& app, Args& a) {
       ->capture_default_str();
   app.add_option("--screenshot-on-trace-done", a.viewer.screenshotOnTraceDone,
                  "Save the view (without the panel) to this PNG whenever a trace completes");
+  app.add_option("--frame-log", a.viewer.frameLog,
+                 "Live mode: write a line per newly displayed ray-traced image (time, "
+                 "resolution factor, spp, trace ms) to this file");
+  app.add_flag("--live", a.viewer.live, "Start with the panel's live toggle on");
+  app.add_option("--aa-threshold", s.aaThreshold, "Adaptive: contrast threshold")
+      ->check(CLI::Range(0.0f, 1.0f))
+      ->capture_default_str();
   app.add_flag(
       "--no-panel", [&a](std::int64_t) { a.viewer.showPanel = false; },
       "Start with the panel hidden (key h toggles it)");

@@ -3,6 +3,19 @@
 namespace kdtrace::ui {
 
 ViewActions ViewerStateMachine::handle(ViewEvent event) {
+  if (state_ != ViewState::Closed && (event == ViewEvent::LiveOn || event == ViewEvent::LiveOff)) {
+    const bool was = live_;
+    live_ = event == ViewEvent::LiveOn;
+    if (was == live_ || state_ == ViewState::Preview) return {};
+    if (live_) {  // a trace or its image is shown: it becomes live at once
+      const bool tracing = state_ == ViewState::Tracing;
+      state_ = ViewState::Live;
+      return {.cancelTrace = tracing, .startTrace = true};
+    }
+    if (state_ != ViewState::Live) return {};
+    state_ = ViewState::Tracing;  // off: one trace of the view, as without live mode
+    return {.cancelTrace = true, .clearImage = true, .startTrace = true};
+  }
   switch (state_) {
     case ViewState::Preview:
       return fromPreview(event);
@@ -10,6 +23,8 @@ ViewActions ViewerStateMachine::handle(ViewEvent event) {
       return fromTracing(event);
     case ViewState::Done:
       return fromDone(event);
+    case ViewState::Live:
+      return fromLive(event);
     case ViewState::Closed:
       break;
   }
@@ -19,7 +34,7 @@ ViewActions ViewerStateMachine::handle(ViewEvent event) {
 ViewActions ViewerStateMachine::fromPreview(ViewEvent event) {
   switch (event) {
     case ViewEvent::KeyX:
-      state_ = ViewState::Tracing;
+      state_ = live_ ? ViewState::Live : ViewState::Tracing;
       return {.startTrace = true};
     case ViewEvent::Close:
       state_ = ViewState::Closed;
@@ -48,6 +63,9 @@ ViewActions ViewerStateMachine::fromTracing(ViewEvent event) {
     case ViewEvent::Close:
       state_ = ViewState::Closed;
       return {.cancelTrace = true, .quit = true};
+    case ViewEvent::LiveOn:
+    case ViewEvent::LiveOff:
+      break;  // handled before the state's switch
   }
   return {};
 }
@@ -67,8 +85,29 @@ ViewActions ViewerStateMachine::fromDone(ViewEvent event) {
     case ViewEvent::Close:
       state_ = ViewState::Closed;
       return {.quit = true};
+    case ViewEvent::LiveOn:
+    case ViewEvent::LiveOff:
+      break;  // handled before the state's switch
   }
   return {};
+}
+
+ViewActions ViewerStateMachine::fromLive(ViewEvent event) {
+  switch (event) {
+    case ViewEvent::KeyX:
+      return {.cancelTrace = true, .startTrace = true};  // refine the view again from scratch
+    case ViewEvent::KeyY:
+      state_ = ViewState::Preview;
+      return {.cancelTrace = true, .clearImage = true};
+    case ViewEvent::Edit:
+    case ViewEvent::CameraMoved:
+      return {.liveMoved = true};  // the last image stays until the next frame replaces it
+    case ViewEvent::Close:
+      state_ = ViewState::Closed;
+      return {.cancelTrace = true, .quit = true};
+    default:
+      return {};  // passes and frames are live mode's own business (live_schedule.h)
+  }
 }
 
 std::string_view toString(ViewState state) {
@@ -79,6 +118,8 @@ std::string_view toString(ViewState state) {
       return "Tracing";
     case ViewState::Done:
       return "Done";
+    case ViewState::Live:
+      return "Live";
     case ViewState::Closed:
       return "Closed";
   }
@@ -99,6 +140,10 @@ std::string_view toString(ViewEvent event) {
       return "TraceFinished";
     case ViewEvent::Close:
       return "Close";
+    case ViewEvent::LiveOn:
+      return "LiveOn";
+    case ViewEvent::LiveOff:
+      return "LiveOff";
   }
   return "?";
 }

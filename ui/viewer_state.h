@@ -11,6 +11,7 @@ enum class ViewState {
   Preview,  ///< the OpenGL rasteriser draws the scene
   Tracing,  ///< a ray trace of the current view is running; its finished tiles are shown
   Done,     ///< the finished ray-traced image is shown
+  Live,     ///< live mode: the view stays ray traced while it changes (live_schedule.h)
   Closed,   ///< the window was closed; the main loop ends
 };
 
@@ -21,6 +22,8 @@ enum class ViewEvent {
   CameraMoved,    ///< orbit, pan, zoom or reset
   TraceFinished,  ///< the running trace completed (not cancelled)
   Close,          ///< Esc or the window's close button
+  LiveOn,         ///< the panel's "live" toggle turned on: x enters live mode
+  LiveOff,        ///< turned off: x traces once, as without live mode
 };
 
 /// What the application must do after an event, in this order: cancel, clear, start, quit.
@@ -29,6 +32,9 @@ struct ViewActions {
   bool clearImage = false;   ///< drop the ray-traced image (tiles included)
   bool startTrace = false;   ///< start a new trace of the current view and settings
   bool quit = false;         ///< leave the main loop
+  /// Live mode: the view changed; trace low-resolution frames of it (a refinement in flight is
+  /// cancelled, a frame in flight finishes first: live_schedule.h).
+  bool liveMoved = false;
 
   bool operator==(const ViewActions&) const = default;
 };
@@ -37,15 +43,21 @@ class ViewerStateMachine {
  public:
   ViewState state() const { return state_; }
   /// True while a ray-traced image (partial or complete) is what the window shows.
-  bool showsTrace() const { return state_ == ViewState::Tracing || state_ == ViewState::Done; }
+  bool showsTrace() const {
+    return state_ == ViewState::Tracing || state_ == ViewState::Done || state_ == ViewState::Live;
+  }
+  /// Whether x enters live mode (startTrace then means: start live mode's schedule).
+  bool live() const { return live_; }
   ViewActions handle(ViewEvent event);
 
  private:
   ViewActions fromPreview(ViewEvent event);
   ViewActions fromTracing(ViewEvent event);
   ViewActions fromDone(ViewEvent event);
+  ViewActions fromLive(ViewEvent event);
 
   ViewState state_ = ViewState::Preview;
+  bool live_ = false;
 };
 
 std::string_view toString(ViewState state);

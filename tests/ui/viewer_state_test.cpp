@@ -119,5 +119,69 @@ TEST(ViewerState, RandomEventSequencesKeepOneTraceAndConsistentImage) {
   }
 }
 
+TEST(ViewerState, LiveModeStaysRayTracedWhileTheViewChanges) {
+  ViewerStateMachine m;
+  m.handle(ViewEvent::LiveOn);
+  EXPECT_EQ(m.handle(ViewEvent::KeyX), (ViewActions{.startTrace = true}));
+  EXPECT_EQ(m.state(), ViewState::Live);
+  EXPECT_EQ(m.handle(ViewEvent::CameraMoved), (ViewActions{.liveMoved = true}));
+  EXPECT_EQ(m.handle(ViewEvent::Edit), (ViewActions{.liveMoved = true}));
+  EXPECT_EQ(m.state(), ViewState::Live);
+  EXPECT_TRUE(m.showsTrace());
+  EXPECT_EQ(m.handle(ViewEvent::KeyX), (ViewActions{.cancelTrace = true, .startTrace = true}));
+  EXPECT_EQ(m.handle(ViewEvent::KeyY), (ViewActions{.cancelTrace = true, .clearImage = true}));
+  EXPECT_EQ(m.state(), ViewState::Preview);
+}
+
+TEST(ViewerState, LiveOffInLiveModeTracesOnceAsBefore) {
+  ViewerStateMachine m;
+  m.handle(ViewEvent::LiveOn);
+  m.handle(ViewEvent::KeyX);
+  EXPECT_EQ(m.handle(ViewEvent::LiveOff),
+            (ViewActions{.cancelTrace = true, .clearImage = true, .startTrace = true}));
+  EXPECT_EQ(m.state(), ViewState::Tracing);
+  EXPECT_EQ(m.handle(ViewEvent::CameraMoved),
+            (ViewActions{.cancelTrace = true, .clearImage = true}));
+}
+
+// Random sequences with the live toggle: Live is entered only while live is on, shows a trace
+// image, never leaves a job running after y or close, and quit comes once.
+TEST(ViewerState, RandomSequencesWithLiveModeStayConsistent) {
+  std::mt19937 rng(20261222);
+  const ViewEvent all[] = {ViewEvent::KeyX,          ViewEvent::KeyY,   ViewEvent::Edit,
+                           ViewEvent::CameraMoved,   ViewEvent::Close,  ViewEvent::LiveOn,
+                           ViewEvent::TraceFinished, ViewEvent::LiveOff};
+  for (int sequence = 0; sequence < 2000; ++sequence) {
+    ViewerStateMachine m;
+    bool live = false, running = false;
+    int quits = 0;
+    std::vector<ViewEvent> events;
+    for (int step = 0; step < 30; ++step) {
+      const ViewEvent e = all[std::uniform_int_distribution<int>(0, 7)(rng)];
+      if (e == ViewEvent::TraceFinished && m.state() != ViewState::Tracing) continue;
+      events.push_back(e);
+      if (m.state() != ViewState::Closed && e == ViewEvent::LiveOn) live = true;
+      if (m.state() != ViewState::Closed && e == ViewEvent::LiveOff) live = false;
+      const ViewActions a = m.handle(e);
+      if (e == ViewEvent::TraceFinished) running = false;
+      if (a.cancelTrace) running = false;
+      ASSERT_FALSE(a.startTrace && running) << describe(events);
+      if (a.startTrace) running = true;
+      ASSERT_FALSE(a.liveMoved && m.state() != ViewState::Live) << describe(events);
+      quits += a.quit;
+      ASSERT_EQ(m.live(), live) << describe(events);
+      if (m.state() == ViewState::Live) {
+        ASSERT_TRUE(live) << describe(events);
+        ASSERT_TRUE(m.showsTrace()) << describe(events);
+        ASSERT_TRUE(running) << describe(events);
+      }
+      if (m.state() == ViewState::Preview || m.state() == ViewState::Closed) {
+        ASSERT_FALSE(running) << describe(events);
+      }
+    }
+    ASSERT_LE(quits, 1) << describe(events);
+  }
+}
+
 }  // namespace
 }  // namespace kdtrace::ui

@@ -15,7 +15,7 @@ bool colour(const char* label, glm::vec3& c) {
   return ImGui::ColorEdit3(label, &c.x, kColourFlags);
 }
 
-void drawStatus(const PanelModel& m, PanelRequests& r) {
+void drawStatus(PanelModel& m, PanelRequests& r) {
   ImGui::Text("%s: %zu triangles", m.sceneName.c_str(), m.triangles);
   ImGui::Text("accelerator: %s (built in %.3f s)", m.accelerator.c_str(), m.buildSeconds);
   ImGui::Text("mode: %s", std::string(toString(m.state)).c_str());
@@ -24,6 +24,12 @@ void drawStatus(const PanelModel& m, PanelRequests& r) {
   r.back = ImGui::Button("OpenGL (y)");
   ImGui::SameLine();
   r.resetCamera = ImGui::Button("Reset camera (r)");
+  r.liveToggled = ImGui::Checkbox("live: stay ray traced while the view changes", &m.liveMode);
+  if (m.live) {
+    const LiveStats& l = *m.live;
+    ImGui::Text("live %s: %.1f ms/frame, %.1f fps, resolution 1/%d, %d spp, %.2f Mrays/s",
+                l.phase.c_str(), l.frameMs, l.fps, l.divisor, l.spp, l.mraysPerSecond);
+  }
   if (m.progress) {
     const TraceProgress& p = *m.progress;
     const float fraction = p.tilesTotal > 0 ? float(p.tilesDone) / float(p.tilesTotal) : 0.0f;
@@ -55,12 +61,15 @@ bool drawRenderSettings(RenderSettings& s) {
     s.aa = AaPattern(aa);
     edited = true;
   }
+  if (s.aa == AaPattern::Adaptive)
+    edited |= ImGui::SliderFloat("adaptive threshold", &s.aaThreshold, 0.0f, 1.0f, "%.3f");
   edited |= ImGui::SliderInt("samples / pixel", &s.spp, 1, 64);
   const int cores = int(std::max(1u, std::thread::hardware_concurrency()));
   edited |= ImGui::SliderInt("threads (0: all)", &s.threads, 0, cores);
   s.spp = std::max(s.spp, 1);
   s.maxDepth = std::max(s.maxDepth, 0);
   s.threads = std::clamp(s.threads, 0, cores);
+  s.aaThreshold = std::clamp(s.aaThreshold, 0.0f, 1.0f);
   return edited;
 }
 

@@ -21,6 +21,16 @@ struct RenderStats {
   double seconds = 0.0;
 };
 
+/// Live mode's figures, from the images displayed last.
+struct LiveStats {
+  double frameMs = 0.0;  ///< tracing time of the image shown
+  double fps = 0.0;      ///< new ray-traced images displayed per second, over the last ones
+  int divisor = 1;       ///< resolution factor 1/divisor per side
+  int spp = 0;           ///< samples per pixel accumulated in the image shown
+  double mraysPerSecond = 0.0;
+  std::string phase;
+};
+
 /// Everything the panel shows or edits.
 struct PanelModel {
   ShadingParams* params = nullptr;
@@ -39,11 +49,14 @@ struct PanelModel {
   ViewState state = ViewState::Preview;
   std::optional<TraceProgress> progress;
   std::optional<RenderStats> lastRender;
+  std::optional<LiveStats> live;
+  bool liveMode = false;  ///< edited: the "live" toggle
 };
 
 struct PanelRequests {
   bool edited = false;  ///< shading or render settings changed
   bool trace = false, back = false, resetCamera = false, save = false;
+  bool liveToggled = false;
 };
 
 PanelRequests drawPanel(PanelModel& model);

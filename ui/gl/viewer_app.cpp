@@ -63,10 +63,19 @@ ViewerApp::ViewerApp(GLFWwindow* window, Scene& scene, const SceneGeometry& geom
   panel_.triangles = geometry.triangleCount();
   panel_.accelerator = geometry.accelerator().name();
   panel_.buildSeconds = geometry.accelerator().buildSeconds();
+  panel_.liveMode = options_.live;
+  if (options_.live) machine_.handle(ViewEvent::LiveOn);
+  if (!options_.frameLog.empty()) {
+    frameLog_ = std::fopen(options_.frameLog.c_str(), "w");
+    if (!frameLog_) throw InputError(options_.frameLog, "cannot be opened for writing");
+    std::fprintf(frameLog_, "# time_s\tfactor\tspp\ttrace_ms\n");
+  }
 }
 
 ViewerApp::~ViewerApp() {
   job_.reset();  // cancels and joins before the scene it reads goes away
+  live_.reset();
+  if (frameLog_) std::fclose(frameLog_);
   glfwSetWindowUserPointer(window_, nullptr);
 }
 
@@ -136,24 +145,37 @@ void ViewerApp::cameraMoved() {
 }
 
 void ViewerApp::dispatch(ViewEvent event) {
+  const bool wasLive = machine_.state() == ViewState::Live;
   const ViewActions a = machine_.handle(event);
   if (a.cancelTrace && job_) job_->cancel();
+  if (a.cancelTrace && wasLive) dropLive();
   if (a.clearImage) {
     job_.reset();
+    dropLive();
     compositor_.clearTrace();
   }
-  if (a.startTrace) startTrace();
+  if (a.liveMoved) schedule_.moved();
+  if (a.startTrace && machine_.state() == ViewState::Live) {
+    job_.reset();
+    schedule_.restart();  // the view is still: refine it
+  } else if (a.startTrace) {
+    startTrace();
+  }
   if (a.quit) quit_ = true;
 }
 
-void ViewerApp::startTrace() {
-  job_.reset();
-  // No trace runs now, so the tracer's scene may take the panel's edits.
+void ViewerApp::applyParamsToScene() {
+  // Called only while no trace runs, so the tracer's scene may take the panel's edits.
   scene_.ambient = params_.ambient;
   scene_.background = params_.background;
   scene_.lights = params_.lights;
   scene_.materials = params_.materials;
   scene_.camera = orbit_.camera(compositor_.width(), compositor_.height());
+}
+
+void ViewerApp::startTrace() {
+  job_.reset();
+  applyParamsToScene();
   RenderSettings settings = options_.settings;
   settings.width = compositor_.width();
   settings.height = compositor_.height();
@@ -225,10 +247,12 @@ void ViewerApp::fillPanelModel() {
   panel_.state = machine_.state();
   panel_.progress.reset();
   if (job_ && machine_.state() == ViewState::Tracing) panel_.progress = job_->progress();
+  if (machine_.state() != ViewState::Live) panel_.live.reset();
 }
 
 void ViewerApp::applyPanel(const PanelRequests& r) {
   if (r.edited) pending_.push_back(ViewEvent::Edit);
+  if (r.liveToggled) pending_.push_back(panel_.liveMode ? ViewEvent::LiveOn : ViewEvent::LiveOff);
   if (r.trace) pending_.push_back(ViewEvent::KeyX);
   if (r.back) pending_.push_back(ViewEvent::KeyY);
   if (r.resetCamera) {
@@ -242,12 +266,17 @@ void ViewerApp::run() {
   while (!quit_) {
     // Tiles are polled 30 times a second while tracing; otherwise the loop sleeps until input
     // arrives, so that it leaves the cores to the tracer and to other programs.
-    glfwWaitEventsTimeout(machine_.state() == ViewState::Tracing ? 1.0 / 30.0 : 0.1);
+    // In live mode a new image is looked for every 5 ms, so that it shows within a frame.
+    const ViewState state = machine_.state();
+    glfwWaitEventsTimeout(state == ViewState::Live && live_ ? 0.005
+                          : state == ViewState::Tracing     ? 1.0 / 30.0
+                                                            : 0.1);
     if (glfwWindowShouldClose(window_)) pending_.push_back(ViewEvent::Close);
     handleResize();
     for (ViewEvent e : std::exchange(pending_, {})) dispatch(e);
     if (quit_) break;
     pollTrace();
+    pollLive();
 
     ImGui_ImplOpenGL3_NewFrame();
     ImGui_ImplGlfw_NewFrame();

@@ -3,6 +3,9 @@
 // key pressed and released within one frame (as xdotool sends them) still counts.
 #pragma once
 
+#include <chrono>
+#include <cstdio>
+#include <deque>
 #include <memory>
 #include <string>
 #include <vector>
@@ -12,6 +15,8 @@
 #include "gl/view_compositor.h"
 #include "kdtrace/scene.h"
 #include "kdtrace/scene_geometry.h"
+#include "live_job.h"
+#include "live_schedule.h"
 #include "orbit_camera.h"
 #include "trace_job.h"
 #include "viewer_state.h"
@@ -23,7 +28,9 @@ namespace kdtrace::ui {
 struct ViewerOptions {
   std::string dumpPrefix = "kdtrace-view";  ///< key p writes <prefix>-<n>.png
   std::string screenshotOnTraceDone;        ///< written whenever a trace completes
+  std::string frameLog;  ///< one line per newly displayed live image: time, factor, spp
   bool showPanel = true;
+  bool live = false;  ///< start with the "live" toggle on
   RenderSettings settings;
 };
 
@@ -43,6 +50,11 @@ class ViewerApp {
  private:
   void dispatch(ViewEvent event);
   void startTrace();
+  void applyParamsToScene();
+  void startLiveTask();
+  void pollLive();
+  void showLiveImage(const LiveImage& image);
+  void dropLive();
   void pollTrace();
   void handleResize();
   void drawFrame();
@@ -63,6 +75,11 @@ class ViewerApp {
   SceneRenderer renderer_;
   ViewCompositor compositor_;
   std::unique_ptr<TraceJob> job_;
+  LiveSchedule schedule_;
+  std::unique_ptr<LiveJob> live_;
+  std::FILE* frameLog_ = nullptr;
+  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
+  std::deque<double> shownAt_;      ///< seconds since start_ of the last live images displayed
   std::vector<ViewEvent> pending_;  ///< from callbacks, handled once per frame
   bool quit_ = false;
   bool dumpRequested_ = false;
