@@ -155,6 +155,52 @@ rc=0
 "$view" "$work/missing.json" 2>"$work/err.txt" || rc=$?
 [ "$rc" -eq 2 ] && grep -q "missing.json" "$work/err.txt" || fail "bad scene: exit $rc"
 
+# 6. Live mode: x refines the still view to the image of `kdtrace render`; a drag keeps the view
+#    ray traced (frames logged during it); r then refines the start view again; y returns to the
+#    OpenGL image. The frame log's figures are printed, not asserted (a shared machine).
+rm -f "$work"/view-*.png "$work/traced.png"
+start_viewer "$scene" --width $W --height $H --threads 2 --no-panel --live --spp 4 \
+  --frame-log "$work/frames.tsv" --dump-prefix "$work/view" --screenshot-on-trace-done "$work/traced.png"
+dump 0
+key x
+wait_file "$work/traced.png"
+mv "$work/traced.png" "$work/live-still.png"
+lines_before=$(grep -vc '^#' "$work/frames.tsv")
+xdotool mousemove --window "$wid" 100 100 sleep 0.05 mousedown 1
+for i in $(seq 40); do xdotool mousemove --window "$wid" $((100 + 2 * i)) $((100 + i / 2)) sleep 0.05; done
+xdotool mouseup 1
+sleep 0.05
+key r
+wait_file "$work/traced.png"
+key y
+sleep 0.3
+dump 1
+quit_viewer
+"$cli" render "$scene" --width $W --height $H --threads 2 --spp 4 -o "$work/cli-spp4.png" \
+  >/dev/null 2>&1 || fail "kdtrace render --spp 4 failed"
+drag_lines=$(awk -v n="$lines_before" '!/^#/ { k++; if (k > n && $2 != "1/1") c++ } END { print c + 0 }' "$work/frames.tsv")
+note "live: $drag_lines low-resolution frames displayed during the 2 s drag"
+[ "$drag_lines" -gt 0 ] || fail "no ray-traced frame was displayed during the drag"
+# Intervals between displayed low-resolution frames (sorted, for the median), the slowest frame's
+# trace time, and the time from the last low-resolution frame to the full-resolution 1-spp image.
+awk -v n="$lines_before" '!/^#/ { k++; if (k <= n) next
+    if ($2 != "1/1") { if (last != "") print "dt", $1 - last; last = $1; lastlow = $1
+      if ($4 > slow) slow = $4 }
+    else if (lastlow != "" && full == "") full = $1 - lastlow }
+  END { print "slow", slow + 0; print "full", full + 0 }' "$work/frames.tsv" >"$work/figures.txt"
+med=$(awk '$1 == "dt" { print $2 }' "$work/figures.txt" | sort -g | awk '{ v[NR] = $1 } END { print NR ? v[int((NR + 1) / 2)] : 0 }')
+note "live drag: median $(awk -v d="$med" 'BEGIN { printf "%.1f", d > 0 ? 1 / d : 0 }') fps between displayed frames, slowest frame $(awk '$1 == "slow" { print $2 }' "$work/figures.txt") ms, full resolution 1 spp $(awk '$1 == "full" { print $2 }' "$work/figures.txt") s after the last low-resolution frame"
+for shot in live-still traced; do
+  p=$(psnr "$work/$shot.png" "$work/cli-spp4.png")
+  d=$(compare -metric AE "$work/$shot.png" "$work/cli-spp4.png" null: 2>&1)
+  note "live $shot: PSNR to kdtrace render --spp 4 = $p dB, $d pixels differ"
+  at_least "$p" 40 || fail "the converged live image ($shot) differs from kdtrace render"
+done
+p=$(psnr "$work/view-0.png" "$work/view-1.png")
+note "live: PSNR(GL before x, GL after y) = $p dB"
+at_least "$p" 60 || fail "y did not return to the OpenGL image from live mode"
+cp "$work/frames.tsv" "${KDTRACE_E2E_FRAME_LOG:-/dev/null}" 2>/dev/null || true
+
 if [ -n "${KDTRACE_E2E_SCREENSHOTS:-}" ]; then
   out=$KDTRACE_E2E_SCREENSHOTS
   start_viewer "$scene" --width 960 --height 640 --threads 2 --screenshot-on-trace-done \

@@ -24,7 +24,6 @@ void drawStatus(PanelModel& m, PanelRequests& r) {
   r.back = ImGui::Button("OpenGL (y)");
   ImGui::SameLine();
   r.resetCamera = ImGui::Button("Reset camera (r)");
-  r.liveToggled = ImGui::Checkbox("live: stay ray traced while the view changes", &m.liveMode);
   if (m.live) {
     const LiveStats& l = *m.live;
     ImGui::Text("live %s: %.1f ms/frame, %.1f fps, resolution 1/%d, %d spp, %.2f Mrays/s",
@@ -195,6 +194,8 @@ PanelRequests drawPanel(PanelModel& m) {
   ImGui::PushItemWidth(-150.0f);  // room for the labels
   drawStatus(m, r);
   r.edited |= drawRenderSettings(*m.settings);
+  // Below the sliders, so that the panel's fixed layout above them stays (scripts/viewer-e2e.sh).
+  r.liveToggled = ImGui::Checkbox("live: stay ray traced while the view changes", &m.liveMode);
   r.edited |= drawLights(*m.params);
   r.edited |= drawMaterials(m);
   drawCompareAndSave(m, r);
