@@ -27,6 +27,15 @@ target_link_libraries(kdtrace_engine
 target_compile_definitions(kdtrace_engine PUBLIC
   KDTRACE_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes")
 kdtrace_warnings(kdtrace_engine)
+# Embree 3 is optional: `--accel embree` where it is found, refused (exit 2) where not. Only
+# geometry/embree_accelerator.cpp sees it.
+find_package(embree 3 QUIET)
+if(embree_FOUND)
+  target_link_libraries(kdtrace_engine PRIVATE embree)
+  set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/src/geometry/embree_accelerator.cpp
+                              PROPERTIES COMPILE_DEFINITIONS KDTRACE_HAVE_EMBREE=1)
+  message(STATUS "Embree ${embree_VERSION} found: --accel embree is available")
+endif()
 
 file(GLOB CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 add_executable(kdtrace ${CLI_SOURCES})

@@ -43,10 +43,12 @@ void addRenderSettingsOptions(CLI::App& cmd, RenderSettings& s) {
 
 void addAcceleratorOptions(CLI::App& cmd, AcceleratorChoice& c) {
   const std::map<std::string, AcceleratorKind> kinds{{"kdtree", AcceleratorKind::KdTree},
-                                                     {"brute", AcceleratorKind::BruteForce}};
+                                                     {"brute", AcceleratorKind::BruteForce},
+                                                     {"embree", AcceleratorKind::Embree}};
   const std::map<std::string, kdt::TriangleTest> tests{
       {"watertight", kdt::TriangleTest::Watertight}, {"moller", kdt::TriangleTest::MollerTrumbore}};
-  cmd.add_option("--accel", c.kind, "Accelerator: kdtree or brute")
+  cmd.add_option("--accel", c.kind,
+                 "Accelerator: kdtree, brute or embree (Embree 3, where this build has it)")
       ->transform(CLI::CheckedTransformer(kinds, CLI::ignore_case))
       ->default_str("kdtree");
   cmd.add_option("--triangle-test", c.test, "Ray/triangle test: watertight or moller")

@@ -35,7 +35,12 @@ class Accelerator {
   virtual std::vector<std::pair<std::string, std::string>> statistics() const = 0;
 };
 
-enum class AcceleratorKind { BruteForce, KdTree };
+/// Embree: Intel's Embree 3 (robust mode, build quality HIGH), a yardstick for whole renders; only
+/// where the build found it (acceleratorAvailable).
+enum class AcceleratorKind { BruteForce, KdTree, Embree };
+
+/// Whether this build can make the kind (Embree is optional).
+bool acceleratorAvailable(AcceleratorKind kind);
 
 struct AcceleratorOptions {
   AcceleratorKind kind = AcceleratorKind::KdTree;

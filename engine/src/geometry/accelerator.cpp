@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include "geometry/embree_accelerator.h"
 #include "kdtree/kdtree.h"
 
 namespace kdtrace {
@@ -128,8 +129,15 @@ std::vector<std::pair<std::string, std::string>> KdTreeAccelerator::statistics()
 
 }  // namespace
 
+bool acceleratorAvailable(AcceleratorKind kind) {
+  return kind != AcceleratorKind::Embree || embreeAvailable();
+}
+
 std::unique_ptr<Accelerator> makeAccelerator(std::vector<kdt::Triangle> triangles,
                                              const AcceleratorOptions& options) {
+  // Embree has its own (robust) triangle test; --triangle-test applies to ours.
+  if (options.kind == AcceleratorKind::Embree)
+    return makeEmbreeAccelerator(triangles, options.threads);
   if (options.kind == AcceleratorKind::BruteForce)
     return std::make_unique<BruteForce>(std::move(triangles), options.triangleTest);
   kdt::Config config;
