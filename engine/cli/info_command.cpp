@@ -5,6 +5,7 @@
 #include "commands.h"
 #include "kdtrace/scene_geometry.h"
 #include "kdtrace/scene_loader.h"
+#include "load_warnings.h"
 #include "scene_options.h"
 
 namespace kdtrace::cli {
@@ -32,11 +33,13 @@ void printScene(const Scene& s) {
   std::printf("triangles:  %zu\n", s.triangleCount());
   std::printf("degenerate triangles dropped: %zu\n", s.loadStats.degenerateTrianglesDropped);
   std::printf("meshes with computed normals: %zu\n", s.loadStats.normalsComputed);
+  std::printf("load warnings: %zu\n", s.loadStats.warnings.size());
 }
 
 int runInfo(const InfoArgs& args) {
   const Scene scene =
       loadScene(args.scene.empty() ? defaultScenePath() : std::filesystem::path(args.scene));
+  printLoadWarnings(scene);
   printScene(scene);
   const SceneGeometry geometry(scene, args.accel.options(0));
   std::printf("accelerator: %s\n", geometry.accelerator().name().c_str());

@@ -15,6 +15,7 @@
 #include "kdtrace/error.h"
 #include "kdtrace/scene_geometry.h"
 #include "kdtrace/scene_loader.h"
+#include "load_warnings.h"
 #include "scene_options.h"
 
 namespace kdtrace::cli {
@@ -88,6 +89,7 @@ int runRays(const RaysArgs& args) {
   LoadOptions load;
   load.keepDegenerate = true;  // ids must be the file's triangle order
   const Scene scene = loadScene(args.mesh, load);
+  printLoadWarnings(scene);
   const SceneGeometry geometry(scene, args.accel.options(threads));
   const Accelerator& accel = geometry.accelerator();
 

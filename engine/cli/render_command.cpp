@@ -13,6 +13,7 @@
 #include "kdtrace/progressive.h"
 #include "kdtrace/render.h"
 #include "kdtrace/scene_loader.h"
+#include "load_warnings.h"
 #include "progress.h"
 #include "scene_options.h"
 #include "tiles.h"
@@ -68,14 +69,16 @@ void printSummary(const Scene& scene, const SceneGeometry& geometry, const Rende
       stderr,
       "scene:     %s\n"
       "triangles: %zu (%zu degenerate dropped at load)\n"
+      "warnings:  %zu at load\n"
       "accel:     %s, built in %.3f s\n"
       "render:    %dx%d, %.3f s on %d threads, %.2f Mrays/s\n"
       "rays:      %llu primary, %llu shadow, %llu reflection, %llu refraction\n"
       "skipped:   %llu shadow, %llu reflection, %llu refraction (could not change the image%s)\n",
       scene.source.string().c_str(), geometry.triangleCount(),
-      scene.loadStats.degenerateTrianglesDropped, geometry.accelerator().name().c_str(),
-      geometry.accelerator().buildSeconds(), result.image.width, result.image.height,
-      result.seconds, threads, result.seconds > 0 ? double(r.total()) / result.seconds * 1e-6 : 0.0,
+      scene.loadStats.degenerateTrianglesDropped, scene.loadStats.warnings.size(),
+      geometry.accelerator().name().c_str(), geometry.accelerator().buildSeconds(),
+      result.image.width, result.image.height, result.seconds, threads,
+      result.seconds > 0 ? double(r.total()) / result.seconds * 1e-6 : 0.0,
       static_cast<unsigned long long>(r.primary), static_cast<unsigned long long>(r.shadow),
       static_cast<unsigned long long>(r.reflection), static_cast<unsigned long long>(r.refraction),
       static_cast<unsigned long long>(r.skipped.shadow),
@@ -141,6 +144,7 @@ int runRender(const RenderArgs& args) {
   const std::filesystem::path scenePath =
       args.scene.empty() ? defaultScenePath() : std::filesystem::path(args.scene);
   const Scene scene = loadScene(scenePath);
+  printLoadWarnings(scene);
   const int width = settings.width > 0 ? settings.width : scene.camera.width;
   const int height = settings.height > 0 ? settings.height : scene.camera.height;
   checkImageMemory(width, height, settings.aovs, exr);

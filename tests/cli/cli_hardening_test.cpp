@@ -65,7 +65,7 @@ TEST(CliHardening, ObjMaterialLibraryOutsideItsFolderIsExitTwo) {
   TempDir scenes(uniqueName("obj-escape-scene"));
   const auto obj = scenes.write(
       "climb.obj", "mtllib ../../../../../../etc/hostname\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
-  expectRefusedAtOnce(dir, "render " + obj.string(), dir.path() / "out.png", "outside");
+  expectRefusedAtOnce(dir, "render " + obj.string(), dir.path() / "out.png", "escapes");
 }
 
 }  // namespace

@@ -204,7 +204,7 @@ TEST(LoaderHardening, ObjMtllibOutsideItsFolderIsRefused) {
   dir.write("outside.mtl", "newmtl red\nKd 1 0 0\n");
   const std::string tri = "v 0 0 0\nv 1 0 0\nv 0 1 0\nusemtl red\nf 1 2 3\n";
   expectInputError(dir.write("sub/climb.obj", "mtllib ../outside.mtl\n" + tri),
-                   {"../outside.mtl", "outside"});
+                   {"../outside.mtl", "escapes"});
   expectInputError(
       dir.write("sub/absolute.obj", "mtllib " + (dir.path() / "outside.mtl").string() + "\n" + tri),
       {"outside.mtl"});
@@ -215,7 +215,7 @@ TEST(LoaderHardening, ObjMapKdOutsideItsFolderIsRefused) {
   const auto texture = dir.write("tex.ppm", "P3\n1 1\n255\n255 0 0\n");
   const std::string tri = "mtllib m.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nusemtl red\nf 1 2 3\n";
   dir.write("sub/m.mtl", "newmtl red\nKd 1 0 0\nmap_Kd ../tex.ppm\n");
-  expectInputError(dir.write("sub/climb.obj", tri), {"../tex.ppm", "outside"});
+  expectInputError(dir.write("sub/climb.obj", tri), {"../tex.ppm", "escapes"});
   dir.write("abs/m.mtl", "newmtl red\nKd 1 0 0\nmap_Kd " + texture.string() + "\n");
   expectInputError(dir.write("abs/absolute.obj", tri), {"tex.ppm"});
 }

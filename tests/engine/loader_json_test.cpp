@@ -238,7 +238,7 @@ TEST(LoaderJson, SceneWithoutCameraIsFramed) {
 
 TEST(LoaderJson, MissingFileIsAnInputErrorNamingIt) {
   ScratchDir dir;
-  expectInputError(dir.path() / "absent.json", {"no such file"});
+  expectInputError(dir.path() / "absent.json", {"not found"});
 }
 
 TEST(LoaderJson, UnknownExtensionIsAnInputError) {

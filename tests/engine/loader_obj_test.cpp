@@ -132,16 +132,16 @@ TEST(LoaderObj, MtlAndTextureReferencesMustStayInTheObjFolder) {
   dir.write("in/t.ppm", "P3\n1 1\n255\n1 2 3\n");
   const std::string tri = "v 0 0 0\nv 1 0 0\nv 0 1 0\nusemtl a\nf 1 2 3\n";
   expectInputError(dir.write("in/a.obj", "mtllib ../up.mtl\n" + tri),
-                   {"line 1", "mtllib \"../up.mtl\"", "outside"});
+                   {"line 1", "mtllib \"../up.mtl\"", "escapes"});
   dir.write("in/b.mtl", "newmtl a\nmap_Kd ../in/../../x.ppm\n");
-  expectInputError(dir.write("in/b.obj", "mtllib b.mtl\n" + tri), {"map_Kd", "outside"});
+  expectInputError(dir.write("in/b.obj", "mtllib b.mtl\n" + tri), {"map_Kd", "escapes"});
   dir.write("in/c.mtl", "newmtl a\nmap_Kd ./t.ppm\n");
   EXPECT_EQ(loadScene(dir.write("in/c.obj", "mtllib c.mtl\n" + tri)).textures.size(), 1u);
 }
 
 TEST(LoaderObj, MissingFileIsAnInputError) {
   ScratchDir dir;
-  expectInputError(dir.path() / "nothing.obj", {"no such file"});
+  expectInputError(dir.path() / "nothing.obj", {"not found"});
 }
 
 TEST(LoaderObj, StanfordBunnyHasAllItsTriangles) {

@@ -83,6 +83,9 @@ struct Sky {
 struct LoadStats {
   std::size_t degenerateTrianglesDropped = 0;
   std::size_t normalsComputed = 0;  ///< meshes whose smooth normals were computed at load
+  /// What a loader accepted but does not render as written, each "FILE: what"; the CLI prints
+  /// them as "kdtrace: warning: FILE: what" and counts them in its summary.
+  std::vector<std::string> warnings;
 };
 
 struct Scene {

@@ -3,15 +3,49 @@
 #include <cctype>
 #include <cstdio>
 
+#include "scene/referenced_file.h"
+
 namespace kdtrace {
 
 namespace fs = std::filesystem;
 
-namespace {
+std::string GltfFileGuard::relative(const std::string& path) const {
+  const std::string prefix = root_.string() + "/";
+  return path.compare(0, prefix.size(), prefix) == 0 ? path.substr(prefix.size()) : path;
+}
 
-/// Whether `p` (relative, lexically normal) climbs above its base.
-bool climbs(const fs::path& p) {
-  return p.empty() || *p.begin() == "..";
+std::string GltfFileGuard::problem(const std::string& path) const {
+  const std::string prefix = root_.string() + "/";
+  if (path.compare(0, prefix.size(), prefix) != 0)
+    return "is outside the folder " + root_.string() + ": refused";
+  const std::string rel = path.substr(prefix.size());
+  if (rel.empty() || rel[0] == '\\') return "is not a relative path: refused";
+  if (hasUriScheme(rel)) return "has a URI scheme (only data: is read): refused";
+  return escapeProblem(root_, rel);
+}
+
+bool GltfFileGuard::allowed(const std::string& path) {
+  const std::string why = problem(path);
+  return why.empty() || refuse(relative(path), why);
+}
+
+bool GltfFileGuard::read(const std::string& path, std::vector<unsigned char>& out) {
+  if (!allowed(path)) return false;
+  std::error_code ec;
+  const std::uintmax_t size = fs::file_size(path, ec);
+  if (ec) return refuse(path, "cannot be read: refused");
+  if (size > kMaxFileBytes) return refuse(path, "is larger than 512 MiB: refused");
+  std::FILE* f = std::fopen(path.c_str(), "rb");
+  if (!f) return refuse(path, "cannot be opened: refused");
+  out.resize(size);
+  const bool ok = std::fread(out.data(), 1, size, f) == size;
+  std::fclose(f);
+  return ok || refuse(path, "could not be read completely: refused");
+}
+
+bool GltfFileGuard::refuse(const std::string& what, const std::string& why) {
+  if (refusal_.empty()) refusal_ = "URI \"" + what + "\" " + why;
+  return false;
 }
 
 /// RFC 3986 scheme: ALPHA *( ALPHA / DIGIT / "+" / "-" / "." ) followed by ':'.
@@ -22,44 +56,6 @@ bool hasUriScheme(const std::string& s) {
     if (c == ':') return true;
     if (!std::isalnum(c) && c != '+' && c != '-' && c != '.') return false;
   }
-  return false;
-}
-
-}  // namespace
-
-bool GltfFileGuard::allowed(const std::string& path) {
-  const std::string prefix = root_.string() + "/";
-  if (path.compare(0, prefix.size(), prefix) != 0) return refuse(path, "is outside the folder");
-  const std::string rel = path.substr(prefix.size());
-  if (rel.empty() || rel[0] == '/' || rel[0] == '\\') return refuse(rel, "is an absolute path");
-  if (hasUriScheme(rel)) return refuse(rel, "has a URI scheme (only data: is read)");
-  const fs::path normal = (root_ / rel).lexically_normal();
-  if (climbs(normal.lexically_relative(root_)))
-    return refuse(rel, "escapes the glTF file's folder");
-  std::error_code ec;
-  const fs::path real = fs::weakly_canonical(normal, ec);
-  const fs::path realRoot = fs::weakly_canonical(root_, ec);
-  if (ec || climbs(real.lexically_relative(realRoot)))
-    return refuse(rel, "leads outside the glTF file's folder (symbolic link)");
-  return true;
-}
-
-bool GltfFileGuard::read(const std::string& path, std::vector<unsigned char>& out) {
-  if (!allowed(path)) return false;
-  std::error_code ec;
-  const std::uintmax_t size = fs::file_size(path, ec);
-  if (ec) return refuse(path, "cannot be read");
-  if (size > kMaxFileBytes) return refuse(path, "is larger than 512 MiB");
-  std::FILE* f = std::fopen(path.c_str(), "rb");
-  if (!f) return refuse(path, "cannot be opened");
-  out.resize(size);
-  const bool ok = std::fread(out.data(), 1, size, f) == size;
-  std::fclose(f);
-  return ok || refuse(path, "could not be read completely");
-}
-
-bool GltfFileGuard::refuse(const std::string& what, const std::string& why) {
-  if (refusal_.empty()) refusal_ = "URI \"" + what + "\" " + why + ": refused";
   return false;
 }
 

@@ -19,21 +19,28 @@ class GltfFileGuard {
   /// with "/", and asks for that path.
   explicit GltfFileGuard(std::filesystem::path root) : root_(std::move(root)) {}
 
+  /// Why `path` may not be opened (escapeProblem's reasons, a URI scheme, not under the root),
+  /// or empty.
+  std::string problem(const std::string& path) const;
   /// Whether `path` may be opened; records the first refusal otherwise.
   bool allowed(const std::string& path);
   /// Reads an allowed file whole; false (with a refusal recorded) otherwise.
   bool read(const std::string& path, std::vector<unsigned char>& out);
 
-  /// The first refusal ("URI "x" escapes ...: refused"), or empty. A load fails with it even where
-  /// tinygltf would only have warned (as it does for images).
+  /// The first refusal ("URI "x" escapes the folder ...: refused"), or empty. A load fails with it
+  /// even where tinygltf would only have warned (as it does for images).
   const std::string& refusal() const { return refusal_; }
 
  private:
   bool refuse(const std::string& what, const std::string& why);
+  std::string relative(const std::string& path) const;
 
   std::filesystem::path root_;
   std::string refusal_;
 };
+
+/// Whether `s` starts with an RFC 3986 scheme (`http:`, `file:`).
+bool hasUriScheme(const std::string& s);
 
 /// `%20`-style escapes in a relative URI, decoded.
 std::string decodeUri(const std::string& uri);

@@ -13,9 +13,12 @@
 
 #include "kdtrace/error.h"
 #include "kdtrace/image_io.h"
+#include "scene/gltf_accessor.h"
 #include "scene/gltf_convert.h"
 #include "scene/gltf_file_guard.h"
+#include "scene/gltf_validate.h"
 #include "scene/mesh_file.h"
+#include "scene/referenced_file.h"
 #include "scene/scene_assembly.h"
 
 namespace kdtrace {
@@ -23,8 +26,10 @@ namespace {
 
 namespace fs = std::filesystem;
 
+/// Quiet: tinygltf also looks for each file under ".", which the guard would refuse; the file's
+/// own folder has been checked by validateGltf already.
 bool fileExists(const std::string& path, void* guard) {
-  return static_cast<GltfFileGuard*>(guard)->allowed(path) && fs::is_regular_file(path);
+  return static_cast<GltfFileGuard*>(guard)->problem(path).empty() && fs::is_regular_file(path);
 }
 
 std::string expandFilePath(const std::string& path, void*) {
@@ -71,7 +76,8 @@ tinygltf::Image decodeImage(const tinygltf::Image& encoded, int index, const std
   return image;
 }
 
-tinygltf::Model loadModel(const fs::path& file, bool binary) {
+tinygltf::Model loadModel(const fs::path& file, bool binary, std::vector<std::string>& warnings) {
+  validateGltf(file, binary, warnings);
   const fs::path absolute = fs::absolute(file).lexically_normal();
   GltfFileGuard guard(absolute.parent_path());
   tinygltf::TinyGLTF loader;
@@ -101,38 +107,7 @@ glm::mat4 nodeMatrix(const tinygltf::Node& node) {
   return nodeTransform(node.matrix, node.translation, node.rotation, node.scale);
 }
 
-/// A checked view of an accessor's elements: every offset it can produce lies inside its buffer.
-struct AccessorView {
-  const unsigned char* data = nullptr;
-  std::size_t stride = 0, count = 0;
-  int componentType = 0, components = 0;
-  bool normalized = false;
-
-  float component(std::size_t i, int c) const {
-    const unsigned char* p =
-        data + i * stride + std::size_t(c) * tinygltf::GetComponentSizeInBytes(componentType);
-    const auto get = [p](auto v) {
-      std::memcpy(&v, p, sizeof v);
-      return v;
-    };
-    switch (componentType) {
-      case TINYGLTF_COMPONENT_TYPE_FLOAT:
-        return get(float{});
-      case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE:
-        return get(std::uint8_t{}) / 255.0f;
-      case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT:
-        return get(std::uint16_t{}) / 65535.0f;
-      default:
-        return 0.0f;
-    }
-  }
-  std::uint32_t index(std::size_t i) const {
-    const unsigned char* p = data + i * stride;
-    std::uint32_t v = 0;
-    std::memcpy(&v, p, std::size_t(tinygltf::GetComponentSizeInBytes(componentType)));
-    return v;  // little-endian, as glTF is
-  }
-};
+using gltf::AccessorView;
 
 /// Walks the default scene's node tree into `scene`.
 class Importer {
@@ -163,11 +138,15 @@ class Importer {
         if (!child[i]) roots.push_back(int(i));
     }
     for (int r : roots) visit(r, import_.transform);
+    if (skippedPrimitives_ > 0)
+      warn(std::to_string(skippedPrimitives_) +
+           " primitive(s) of points or lines skipped: they have no surface to trace");
     return cameraFound_;
   }
 
  private:
   [[noreturn]] void fail(const std::string& what) const { throw InputError(where_, what); }
+  void warn(const std::string& what) { scene_.loadStats.warnings.push_back(where_ + ": " + what); }
 
   void visit(int index, const glm::mat4& parent) {
     if (index < 0 || std::size_t(index) >= model_.nodes.size())
@@ -194,41 +173,63 @@ class Importer {
     }
   }
 
+  /// `bytes` bytes at `offset` into bufferView `index`, all inside its buffer.
+  const unsigned char* range(int index, std::size_t offset, std::size_t bytes,
+                             const std::string& w) const {
+    if (index < 0 || std::size_t(index) >= model_.bufferViews.size())
+      fail(w + ": bufferView " + std::to_string(index) + " out of range");
+    const tinygltf::BufferView& bv = model_.bufferViews[std::size_t(index)];
+    if (bv.buffer < 0 || std::size_t(bv.buffer) >= model_.buffers.size())
+      fail(w + ": buffer " + std::to_string(bv.buffer) + " out of range");
+    const std::vector<unsigned char>& data = model_.buffers[std::size_t(bv.buffer)].data;
+    if (bv.byteOffset > data.size() || bv.byteLength > data.size() - bv.byteOffset)
+      fail(w + ": bufferView runs past the end of its buffer");
+    if (offset > bv.byteLength || bytes > bv.byteLength - offset)
+      fail(w + ": " + std::to_string(bytes) + " bytes run past the end of the bufferView");
+    return data.data() + bv.byteOffset + offset;
+  }
+
   AccessorView view(int index, const std::string& what, std::initializer_list<int> types,
                     int tinygltfType) const {
     if (index < 0 || std::size_t(index) >= model_.accessors.size())
       fail(what + ": accessor " + std::to_string(index) + " out of range");
     const tinygltf::Accessor& a = model_.accessors[std::size_t(index)];
     const std::string w = what + " (accessor " + std::to_string(index) + ")";
-    if (a.sparse.isSparse) fail(w + ": sparse accessors are not supported");
     if (std::find(types.begin(), types.end(), a.componentType) == types.end())
       fail(w + ": unsupported component type " + std::to_string(a.componentType));
     if (a.type != tinygltfType) fail(w + ": wrong element type " + std::to_string(a.type));
-    if (a.bufferView < 0 || std::size_t(a.bufferView) >= model_.bufferViews.size())
-      fail(w + ": bufferView " + std::to_string(a.bufferView) + " out of range");
-    const tinygltf::BufferView& bv = model_.bufferViews[std::size_t(a.bufferView)];
-    if (bv.buffer < 0 || std::size_t(bv.buffer) >= model_.buffers.size())
-      fail(w + ": buffer " + std::to_string(bv.buffer) + " out of range");
-    const std::vector<unsigned char>& data = model_.buffers[std::size_t(bv.buffer)].data;
-    if (bv.byteOffset > data.size() || bv.byteLength > data.size() - bv.byteOffset)
-      fail(w + ": bufferView runs past the end of its buffer");
     AccessorView v;
     v.componentType = a.componentType;
     v.components = tinygltf::GetNumComponentsInType(std::uint32_t(a.type));
     v.normalized = a.normalized;
-    const std::size_t elem =
-        std::size_t(v.components) * std::size_t(tinygltf::GetComponentSizeInBytes(a.componentType));
-    v.stride = bv.byteStride ? bv.byteStride : elem;
     v.count = a.count;
-    if (v.stride < elem) fail(w + ": byteStride smaller than an element");
-    if (v.count > 0) {
-      const std::size_t room = bv.byteLength;
-      if (a.byteOffset > room || elem > room - a.byteOffset ||
-          (v.count - 1) > (room - a.byteOffset - elem) / v.stride)
-        fail(w + ": " + std::to_string(v.count) + " elements run past the end of the bufferView");
+    const std::size_t elem = v.elementBytes();
+    if (a.bufferView >= 0) {
+      const tinygltf::BufferView& bv = model_.bufferViews.at(std::size_t(a.bufferView));
+      v.stride = bv.byteStride ? bv.byteStride : elem;
+      if (v.stride < elem) fail(w + ": byteStride smaller than an element");
+      if (v.count > 0 &&
+          (v.count - 1) > (std::numeric_limits<std::size_t>::max() - elem) / v.stride)
+        fail(w + ": " + std::to_string(v.count) + " elements overflow");
+      const std::size_t bytes = v.count == 0 ? 0 : (v.count - 1) * v.stride + elem;
+      v.data = range(a.bufferView, a.byteOffset, bytes, w);
     }
-    v.data = data.data() + bv.byteOffset + a.byteOffset;
-    return v;
+    if (!a.sparse.isSparse && a.bufferView >= 0) return v;
+    // glTF 2.0, "Sparse Accessors": no bufferView means zeros; sparse values replace elements.
+    const std::size_t n = a.sparse.isSparse ? std::size_t(std::max(a.sparse.count, 0)) : 0;
+    const int indexType = a.sparse.indices.componentType;
+    if (n > 0 && gltf::componentBytes(indexType) == 0)
+      fail(w + ": sparse index component type " + std::to_string(indexType));
+    if (n > v.count) fail(w + ": more sparse values than elements");
+    const unsigned char* indices =
+        n ? range(a.sparse.indices.bufferView, std::size_t(a.sparse.indices.byteOffset),
+                  n * std::size_t(gltf::componentBytes(indexType)), w + " sparse indices")
+          : nullptr;
+    const unsigned char* values =
+        n ? range(a.sparse.values.bufferView, std::size_t(a.sparse.values.byteOffset), n * elem,
+                  w + " sparse values")
+          : nullptr;
+    return gltf::applySparse(v, indices, indexType, values, n, where_ + ": " + w);
   }
 
   int attribute(const tinygltf::Primitive& p, const char* name) const {
@@ -238,7 +239,10 @@ class Importer {
 
   void addPrimitive(const tinygltf::Primitive& p, const glm::mat4& world, const std::string& name) {
     const int mode = p.mode < 0 ? TINYGLTF_MODE_TRIANGLES : p.mode;
-    if (mode <= TINYGLTF_MODE_LINE_STRIP) return;  // points and lines have no surface
+    if (mode <= TINYGLTF_MODE_LINE_STRIP) {  // points and lines have no surface
+      ++skippedPrimitives_;
+      return;
+    }
     const std::string w = "mesh \"" + name + "\"";
     const int pos = attribute(p, "POSITION");
     if (pos < 0) fail(w + ": no POSITION attribute");
@@ -297,9 +301,10 @@ class Importer {
     const tinygltf::Image& image = model_.images[std::size_t(source)];
     glm::vec2 mean;
     if (!image.uri.empty()) {
-      const fs::path path = file_.parent_path() / decodeUri(image.uri);
+      const std::string label = "images[" + std::to_string(source) + "].uri";
+      const fs::path path = resolveReference(where_, label, file_.parent_path(),
+                                             decodeUri(image.uri), Reach::InsideFolder);
       try {
-        requireRegularFile(path);
         mean = meanMetallicRoughness(readTexture(path));
       } catch (const InputError& e) {
         fail("images[" + std::to_string(source) + "]: " + e.what());
@@ -326,21 +331,9 @@ class Importer {
     } else {
       for (std::size_t i = 0; i < vertices; ++i) idx.push_back(std::uint32_t(i));
     }
-    std::vector<glm::uvec3> tris;
-    if (mode == TINYGLTF_MODE_TRIANGLES) {
-      for (std::size_t i = 0; i + 2 < idx.size(); i += 3)
-        tris.push_back({idx[i], idx[i + 1], idx[i + 2]});
-    } else if (mode == TINYGLTF_MODE_TRIANGLE_STRIP) {
-      // Every other strip triangle is flipped so that all keep the first one's winding.
-      for (std::size_t i = 0; i + 2 < idx.size(); ++i)
-        tris.push_back(i % 2 ? glm::uvec3(idx[i + 1], idx[i], idx[i + 2])
-                             : glm::uvec3(idx[i], idx[i + 1], idx[i + 2]));
-    } else if (mode == TINYGLTF_MODE_TRIANGLE_FAN) {
-      for (std::size_t i = 1; i + 1 < idx.size(); ++i) tris.push_back({idx[0], idx[i], idx[i + 1]});
-    } else {
+    if (mode > TINYGLTF_MODE_TRIANGLE_FAN)
       fail(w + ": unknown primitive mode " + std::to_string(mode));
-    }
-    return tris;  // indices are range-checked by validateMesh
+    return gltf::primitiveTriangles(idx, mode);  // indices are range-checked by validateMesh
   }
 
   int material(int index) {
@@ -411,8 +404,11 @@ class Importer {
       fail("textures[" + std::to_string(index) + "]: image index out of range");
     const tinygltf::Image& image = model_.images[std::size_t(t.source)];
     if (!image.uri.empty()) {
+      const std::string label = "images[" + std::to_string(t.source) + "].uri";
+      const fs::path path = resolveReference(where_, label, file_.parent_path(),
+                                             decodeUri(image.uri), Reach::InsideFolder);
       try {
-        return addTextureFile(scene_, file_.parent_path() / decodeUri(image.uri), s, u);
+        return addTextureFile(scene_, path, s, u);
       } catch (const InputError& e) {
         fail("images[" + std::to_string(t.source) + "]: " + e.what());
       }
@@ -451,6 +447,9 @@ class Importer {
     if (index < 0 || std::size_t(index) >= model_.lights.size())
       fail("KHR_lights_punctual light " + std::to_string(index) + " out of range");
     const tinygltf::Light& g = model_.lights[std::size_t(index)];
+    if (g.type == "spot")
+      warn("KHR_lights_punctual lights[" + std::to_string(index) +
+           "] is a spot light; spot lights are not implemented: rendered as a point light");
     const glm::vec3 colour =
         g.color.size() == 3 ? glm::vec3(g.color[0], g.color[1], g.color[2]) : glm::vec3(1.0f);
     const Light l = punctualLightAtNode(g.type, colour, float(g.intensity), world);
@@ -469,10 +468,12 @@ class Importer {
   bool cameraFound_ = false;
   std::vector<bool> visited_;
   std::vector<int> materialMap_;
+  std::size_t skippedPrimitives_ = 0;
 };
 
 bool importGltf(Scene& scene, const fs::path& file, const MeshImport& import, bool withCamera) {
-  const tinygltf::Model model = loadModel(file, lowerExtension(file) == ".glb");
+  const tinygltf::Model model =
+      loadModel(file, lowerExtension(file) == ".glb", scene.loadStats.warnings);
   return Importer(scene, file, model, import, withCamera).run();
 }
 

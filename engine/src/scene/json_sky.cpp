@@ -2,7 +2,7 @@
 
 #include "kdtrace/image_io.h"
 #include "scene/json_parts.h"
-#include "scene/scene_assembly.h"
+#include "scene/referenced_file.h"
 
 namespace kdtrace::jsonscene {
 namespace {
@@ -11,9 +11,8 @@ namespace fs = std::filesystem;
 
 Texture readSkyImage(const Reader& r, const json& j, const std::string& w, const fs::path& folder,
                      Texture::Wrap wrapS, Texture::Wrap wrapT) {
-  const fs::path file = folder / r.string(j, w);
+  const fs::path file = resolveReference(r.file(), w, folder, r.string(j, w), Reach::Anywhere);
   try {
-    requireRegularFile(file);
     Texture t = readTexture(file);
     t.wrapS = wrapS;
     t.wrapT = wrapT;

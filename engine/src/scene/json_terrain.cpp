@@ -3,7 +3,7 @@
 
 #include "kdtrace/image_io.h"
 #include "scene/json_parts.h"
-#include "scene/scene_assembly.h"
+#include "scene/referenced_file.h"
 #include "scene/terrain.h"
 
 namespace kdtrace::jsonscene {
@@ -34,9 +34,8 @@ NoiseParams readNoise(const Reader& r, const json& j, const std::string& w) {
 
 HeightGrid readHeightmap(const Reader& r, const std::string& path, int resolution,
                          const std::string& w, const fs::path& folder) {
-  const fs::path file = folder / path;
+  const fs::path file = resolveReference(r.file(), w, folder, path, Reach::Anywhere);
   try {
-    requireRegularFile(file);
     std::string ext = file.extension().string();
     std::transform(ext.begin(), ext.end(), ext.begin(),
                    [](unsigned char c) { return char(std::tolower(c)); });

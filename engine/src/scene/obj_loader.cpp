@@ -10,6 +10,7 @@
 #include <unordered_map>
 
 #include "kdtrace/error.h"
+#include "scene/referenced_file.h"
 #include "scene/scene_assembly.h"
 
 namespace kdtrace {
@@ -18,18 +19,12 @@ namespace {
 namespace fs = std::filesystem;
 
 /// An OBJ may only name MTL files inside its folder, and only regular ones (tinyobjloader would
-/// open any path, and block on a FIFO).
+/// open any path, and block on a FIFO); a missing one is an error, not a silently grey model.
 void checkMtllib(const fs::path& file, std::istringstream& words, std::size_t lineNo) {
   std::string name;
-  while (words >> name) {
-    const std::string where = "line " + std::to_string(lineNo) + ": mtllib \"" + name + "\" ";
-    if (const std::string why = outsideFolder(file.parent_path(), name); !why.empty())
-      throw InputError(file.string(), where + why + ": refused");
-    const fs::path mtl = file.parent_path() / name;
-    std::error_code ec;
-    if (fs::exists(mtl, ec) && !fs::is_regular_file(mtl, ec))
-      throw InputError(file.string(), where + "is not a regular file");
-  }
+  while (words >> name)
+    resolveReference(file.string(), "line " + std::to_string(lineNo) + ": mtllib",
+                     file.parent_path(), name, Reach::InsideFolder);
 }
 
 /// tinyobjloader reads "nan", "inf" and garbage as 0 without a word, so vertex lines are checked
@@ -81,11 +76,10 @@ Material toMaterial(Scene& scene, const tinyobj::material_t& m, const fs::path& 
   if (m.dissolve < 1.0f) out.kt = glm::vec3(1.0f - std::clamp(float(m.dissolve), 0.0f, 1.0f));
   if (m.illum == 3 || m.illum == 5 || m.illum == 7) out.kr = out.ks;
   if (!m.diffuse_texname.empty()) {
-    if (const std::string why = outsideFolder(folder, m.diffuse_texname); !why.empty())
-      throw InputError(where, "material \"" + m.name + "\" map_Kd \"" + m.diffuse_texname + "\" " +
-                                  why + ": refused");
+    const fs::path texture = resolveReference(where, "material \"" + m.name + "\" map_Kd", folder,
+                                              m.diffuse_texname, Reach::InsideFolder);
     try {
-      out.diffuseTexture = addTextureFile(scene, folder / m.diffuse_texname);
+      out.diffuseTexture = addTextureFile(scene, texture);
     } catch (const InputError& e) {
       throw InputError(where, "material \"" + m.name + "\" map_Kd: " + e.what());
     }

@@ -6,30 +6,9 @@
 
 #include "kdtrace/error.h"
 #include "kdtrace/image_io.h"
+#include "scene/referenced_file.h"
 
 namespace kdtrace {
-
-void requireRegularFile(const std::filesystem::path& file) {
-  std::error_code ec;
-  if (std::filesystem::is_regular_file(file, ec)) return;
-  throw InputError(file.string(),
-                   std::filesystem::exists(file, ec) ? "not a regular file" : "no such file");
-}
-
-std::string outsideFolder(const std::filesystem::path& folder, const std::string& reference) {
-  namespace fs = std::filesystem;
-  const fs::path ref(reference);
-  if (ref.is_absolute()) return "is an absolute path";
-  const fs::path root = fs::absolute(folder).lexically_normal();
-  const fs::path target = (root / ref).lexically_normal();
-  const auto climbs = [](const fs::path& rel) { return rel.empty() || *rel.begin() == ".."; };
-  if (climbs(target.lexically_relative(root))) return "is outside the file's folder";
-  std::error_code ec;
-  const fs::path real = fs::weakly_canonical(target, ec), realRoot = fs::weakly_canonical(root, ec);
-  if (ec || climbs(real.lexically_relative(realRoot)))
-    return "is outside the file's folder (through a symbolic link)";
-  return {};
-}
 
 int addTextureFile(Scene& scene, const std::filesystem::path& file, Texture::Wrap wrapS,
                    Texture::Wrap wrapT) {

@@ -9,16 +9,8 @@
 
 namespace kdtrace {
 
-/// Throws InputError naming `file` unless it is a regular file (a FIFO or a device would block
-/// the reader, a folder cannot be read).
-void requireRegularFile(const std::filesystem::path& file);
-
-/// Why `reference` (a path written inside a file in `folder`) may not be followed: it is absolute
-/// or it leads outside `folder` (by `..` or a symbolic link); empty when it may.
-std::string outsideFolder(const std::filesystem::path& folder, const std::string& reference);
-
 /// The index of the texture read from `file` (through readTexture), reading it only the first
-/// time a scene asks for it. Throws InputError (not a regular file, or from readTexture).
+/// time a scene asks for it. Throws InputError (see requireRegularFile, readTexture).
 int addTextureFile(Scene& scene, const std::filesystem::path& file,
                    Texture::Wrap wrapS = Texture::Wrap::Repeat,
                    Texture::Wrap wrapT = Texture::Wrap::Repeat);

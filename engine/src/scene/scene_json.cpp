@@ -17,6 +17,7 @@
 #include "scene/mesh_file.h"
 #include "scene/mesh_utils.h"
 #include "scene/procedural_texture.h"
+#include "scene/referenced_file.h"
 #include "scene/scene_assembly.h"
 #include "scene/shapes.h"
 
@@ -138,8 +139,10 @@ Material readMaterial(const Reader& r, Scene& scene, const json& j, const std::s
     m.diffuseTexture = readChecker(r, scene, *v, w + ".diffuse_texture");
   } else if (v) {
     const std::string path = r.string(*v, w + ".diffuse_texture");
+    const fs::path file =
+        resolveReference(r.file(), w + ".diffuse_texture", folder, path, Reach::Anywhere);
     try {
-      m.diffuseTexture = addTextureFile(scene, folder / path);
+      m.diffuseTexture = addTextureFile(scene, file);
     } catch (const InputError& e) {
       r.fail(w + ".diffuse_texture", e.what());
     }
@@ -273,8 +276,9 @@ void readObject(const Reader& r, Scene& scene, const json& j, const std::string&
   if (isMesh) {
     r.keys(j, w, {"mesh", "name", "material", "transform"});
     const std::string path = r.string(j["mesh"], w + ".mesh");
+    const fs::path file = resolveReference(r.file(), w + ".mesh", folder, path, Reach::Anywhere);
     try {
-      appendMeshFile(scene, folder / path, import);
+      appendMeshFile(scene, file, import);
     } catch (const InputError& e) {
       r.fail(w + ".mesh", e.what());
     }

@@ -7,7 +7,7 @@
 #include "scene/gltf_loader.h"
 #include "scene/mesh_file.h"
 #include "scene/obj_loader.h"
-#include "scene/scene_assembly.h"
+#include "scene/referenced_file.h"
 #include "scene/scene_json.h"
 
 namespace kdtrace {
@@ -30,7 +30,9 @@ void appendMeshFile(Scene& scene, const fs::path& file, const MeshImport& import
                    "unsupported mesh format \"" + ext + "\" (expected .obj, .gltf or .glb)");
 }
 
-Scene loadScene(const fs::path& path, const LoadOptions& options) {
+namespace {
+
+Scene loadByExtension(const fs::path& path, const LoadOptions& options) {
   requireRegularFile(path);
   const std::string ext = lowerExtension(path);
   if (ext == ".json") return loadJsonScene(path, options);
@@ -38,6 +40,17 @@ Scene loadScene(const fs::path& path, const LoadOptions& options) {
   if (ext == ".gltf" || ext == ".glb") return loadGltfScene(path, options);
   throw InputError(path.string(), "unsupported scene format \"" + ext +
                                       "\" (expected .json, .obj, .gltf or .glb)");
+}
+
+}  // namespace
+
+Scene loadScene(const fs::path& path, const LoadOptions& options) {
+  Scene scene = loadByExtension(path, options);
+  // Still rendered: a sky or background alone is a valid picture.
+  if (scene.triangleCount() == 0)
+    scene.loadStats.warnings.push_back(path.string() +
+                                       ": the scene has no triangles: only the background is seen");
+  return scene;
 }
 
 fs::path defaultScenePath() {
