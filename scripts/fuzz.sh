@@ -22,6 +22,28 @@ for kind in json obj gltf; do
   mkdir -p "$build/corpus/$kind"
   cp -n "$root/tests/fuzz/seeds/$kind/"* "$build/corpus/$kind/"
 done
+# Real-world seeds: the small glTF/GLB/OBJ files of Debian's assimp-testmodels (installed by
+# scripts/install-deps.sh), copied at fuzz time, never into the repository. A .gltf seed's
+# external buffers are not beside it in the corpus, so its later buffer reads fail early; the JSON
+# structure is what it seeds.
+assimp="${FUZZ_ASSIMP_MODELS:-/usr/share/assimp/models}"
+seed_max="${FUZZ_SEED_MAX_BYTES:-$max_len}"
+if [ -d "$assimp" ]; then
+  added=0
+  while IFS= read -r -d '' f; do
+    ext="${f##*.}"
+    case "${ext,,}" in
+      gltf | glb) kind=gltf ;;
+      obj) kind=obj ;;
+      *) continue ;;
+    esac
+    # Named after the file's path so that two models' "Box.gltf" do not collide.
+    name="assimp-$(echo "${f#"$assimp"/}" | tr '/ ' '__')"
+    cp -n "$f" "$build/corpus/$kind/$name" && added=$((added + 1))
+  done < <(find "$assimp" -type f \( -iname '*.gltf' -o -iname '*.glb' -o -iname '*.obj' \) \
+    -size -"$((seed_max + 1))"c -print0)
+  echo "fuzz: $added seed files from $assimp (at most $seed_max bytes each)"
+fi
 mkdir -p "$build/crashes"
 
 declare -A corpus=([fuzz_json_scene]=json [fuzz_obj]=obj [fuzz_gltf]=gltf)

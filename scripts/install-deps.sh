@@ -14,6 +14,7 @@ packages=(
   clang libclang-rt-14-dev
   python3-matplotlib
   libopenmpi-dev openmpi-bin
+  assimp-testmodels  # real-world glTF/OBJ files: the corpus sweep (tests/cli) and fuzz seeds
 )
 
 missing=()

@@ -68,6 +68,20 @@ inline std::string expectInputError(const std::filesystem::path& file,
   return {};
 }
 
+/// The message of the InputError that loading `file` throws, or "(loaded)" / "(other exception)
+/// ...": for tests that check a message whole.
+inline std::string loadErrorMessage(const std::filesystem::path& file,
+                                    const LoadOptions& options = {}) {
+  try {
+    loadScene(file, options);
+  } catch (const InputError& e) {
+    return e.what();
+  } catch (const std::exception& e) {
+    return std::string("(other exception) ") + e.what();
+  }
+  return "(loaded)";
+}
+
 /// Standard base64 (RFC 4648), for glTF data URIs built in a test.
 inline std::string base64(const std::vector<unsigned char>& in) {
   static const char* abc = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";

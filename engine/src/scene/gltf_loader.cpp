@@ -88,7 +88,13 @@ tinygltf::Model loadModel(const fs::path& file, bool binary, std::vector<std::st
   const bool ok = binary ? loader.LoadBinaryFromFile(&model, &err, &warn, absolute.string())
                          : loader.LoadASCIIFromFile(&model, &err, &warn, absolute.string());
   if (!guard.refusal().empty()) throw InputError(file.string(), guard.refusal());
-  if (!ok) throw InputError(file.string(), "cannot load glTF: " + (err.empty() ? warn : err));
+  if (!ok) {
+    // tinygltf ends each message with a newline: a refusal is one line.
+    std::string why = err.empty() ? warn : err;
+    while (!why.empty() && (why.back() == '\n' || why.back() == ' ')) why.pop_back();
+    std::replace(why.begin(), why.end(), '\n', ';');
+    throw InputError(file.string(), "cannot load glTF: " + why);
+  }
   return model;
 }
 

@@ -3,6 +3,7 @@
 #include <tiny_obj_loader.h>
 
 #include <algorithm>
+#include <cctype>
 #include <charconv>
 #include <cmath>
 #include <fstream>
@@ -58,6 +59,13 @@ void checkLines(const fs::path& file) {
   }
 }
 
+/// tinyobjloader ends each message with a newline: a refusal is one line.
+std::string oneLine(std::string text) {
+  while (!text.empty() && std::isspace(static_cast<unsigned char>(text.back()))) text.pop_back();
+  std::replace(text.begin(), text.end(), '\n', ';');
+  return text;
+}
+
 glm::vec3 rgb(const tinyobj::real_t c[3]) {
   return {float(c[0]), float(c[1]), float(c[2])};
 }
@@ -76,8 +84,11 @@ Material toMaterial(Scene& scene, const tinyobj::material_t& m, const fs::path& 
   if (m.dissolve < 1.0f) out.kt = glm::vec3(1.0f - std::clamp(float(m.dissolve), 0.0f, 1.0f));
   if (m.illum == 3 || m.illum == 5 || m.illum == 7) out.kr = out.ks;
   if (!m.diffuse_texname.empty()) {
+    // MTL files written on Windows separate folders with a backslash (".\\wall.jpg").
+    std::string name = m.diffuse_texname;
+    std::replace(name.begin(), name.end(), '\\', '/');
     const fs::path texture = resolveReference(where, "material \"" + m.name + "\" map_Kd", folder,
-                                              m.diffuse_texname, Reach::InsideFolder);
+                                              name, Reach::InsideFolder);
     try {
       out.diffuseTexture = addTextureFile(scene, texture);
     } catch (const InputError& e) {
@@ -168,7 +179,7 @@ void appendObj(Scene& scene, const fs::path& file, const MeshImport& import) {
   config.mtl_search_path = file.parent_path().string();
   tinyobj::ObjReader reader;
   if (!reader.ParseFromFile(file.string(), config))
-    throw InputError(file.string(), "cannot parse OBJ: " + reader.Error());
+    throw InputError(file.string(), "cannot parse OBJ: " + oneLine(reader.Error()));
 
   std::vector<int> materialIndex;
   if (import.materialOverride < 0)
