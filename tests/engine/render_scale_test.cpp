@@ -1,5 +1,6 @@
-// Secondary rays must not re-hit their own surface at any scene scale: the origin offset is
-// relative (Wächter & Binder), so the same scene at 1e-3, 1 and 1e4 gives the same picture.
+// Secondary rays must not re-hit their own surface at any scene scale: the origin offset follows
+// each hit's own rounding error (render/ray_offset.h), so the same scene at 1e-3, 1 and 1e4 gives
+// the same picture.
 #include <gtest/gtest.h>
 
 #include <algorithm>

@@ -47,7 +47,9 @@ TEST(SceneGeometry, GlobalIdsMapBackToMeshAndLocalTriangle) {
   expectVec(s.shadingNormal, glm::normalize(glm::vec3(0.25f, 0.5f, 0.25f)), "shading normal");
   EXPECT_NEAR(s.uv.x, 0.25f, 1e-6f);
   EXPECT_NEAR(s.uv.y, 0.5f, 1e-6f);
-  EXPECT_EQ(s.magnitude, 5.0f);
+  // γ(7)·Σ|b_i·p_i| per component, from the barycentrics (0.25, 0.25, 0.5).
+  const glm::vec3 sum = glm::vec3(0.25f * 2.0f, 0.5f * 2.0f, 5.0f);
+  for (int c = 0; c < 3; ++c) EXPECT_FLOAT_EQ(s.pointError[c], kdt::gammaBound(7) * sum[c]) << c;
 }
 
 TEST(SceneGeometry, ClosestHitComesThroughTheAccelerator) {

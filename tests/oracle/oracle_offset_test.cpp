@@ -1,7 +1,7 @@
 // Secondary rays must not re-hit the triangle they leave, at any magnitude. Checked exactly: the
-// float hit point lies within pbrt-v4's bound of the exact plane, the engine's Wächter & Binder
-// origin (engine/src/render/ray_offset.h) lies strictly on the side the ray leaves to and further
-// from the plane than that bound, and no spawned ray re-hits its own triangle.
+// float hit point lies within pbrt-v4's bound of the exact plane, the engine's origin offset by
+// that bound (engine/src/render/ray_offset.h) lies strictly on the side the ray leaves to and
+// further from the plane than the bound, and no spawned ray re-hits its own triangle.
 #include <gtest/gtest.h>
 
 #include <glm/glm.hpp>
@@ -80,8 +80,6 @@ void spawnFrom(const kdt::Triangle& t, std::mt19937& rng, std::size_t spawn, Spa
   // The hit point as kdtrace::SceneGeometry::surface computes it.
   const glm::vec3 p0 = toGlm(t.v0), p1 = toGlm(t.v1), p2 = toGlm(t.v2);
   const glm::vec3 p = (1.0f - uh - vh) * p0 + uh * p1 + vh * p2;
-  const glm::vec3 m = glm::max(glm::abs(p0), glm::max(glm::abs(p1), glm::abs(p2)));
-  const float magnitude = std::max({m.x, m.y, m.z});
   const glm::vec3 ng = glm::normalize(glm::cross(p1 - p0, p2 - p0));
   const kdt::Vec3 bound = kdt::barycentricPointErrorBound(t, uh, vh);
   const auto [pd, preach] = planeDistanceAndReach(t, toKdt(p), bound);
@@ -89,7 +87,7 @@ void spawnFrom(const kdt::Triangle& t, std::mt19937& rng, std::size_t spawn, Spa
     ADD_FAILURE() << "hit point beyond its error bound from the plane: " << describe(primary);
   for (const float side : {1.0f, -1.0f}) {
     const glm::vec3 towards = ng * side;
-    const kdt::Vec3 org = toKdt(offsetRayOrigin(p, ng, magnitude, towards));
+    const kdt::Vec3 org = toKdt(offsetRayOrigin(p, toGlm(bound), ng, towards));
     const auto [od, oreach] = planeDistanceAndReach(t, org, bound);
     if (!(side > 0 ? od > 0 : od < 0) && ++tally.originsOnWrongSide <= 3)
       ADD_FAILURE() << "offset origin not on the side it leaves to, from " << describe(primary);
@@ -101,7 +99,8 @@ void spawnFrom(const kdt::Triangle& t, std::mt19937& rng, std::size_t spawn, Spa
       if (glm::dot(toGlm(dir), towards) < 0.0f) dir = dir * -1.0f;
       float ts, us, vs;
       ++tally.rays;
-      if (kdt::intersectWatertight(kdt::WatertightRay({org, dir}), t, 0.0f, kInf, ts, us, vs) &&
+      const float tMin = spawnedRayTMin({org, dir}, t);
+      if (kdt::intersectWatertight(kdt::WatertightRay({org, dir}), t, tMin, kInf, ts, us, vs) &&
           ++tally.rehits <= 3)
         ADD_FAILURE() << "re-hit at t " << ts << " for " << describe({org, dir});
     }

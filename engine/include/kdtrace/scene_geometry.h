@@ -19,12 +19,13 @@ struct SurfaceHit {
   glm::vec3 geometricNormal;  ///< unit, from the triangle's winding (v1-v0)×(v2-v0)
   glm::vec3 shadingNormal;    ///< unit, vertex normals interpolated with (u, v); geometric if none
   glm::vec2 uv{0.0f};         ///< texture coordinates (0 when the mesh has none)
-  /// Largest |coordinate| of the triangle's vertices: the scale of the rounding error in
-  /// `position`, which the secondary-ray offset is relative to.
-  float magnitude = 0.0f;
+  /// Per-component bound on the rounding error of `position`, γ(7)·Σ|b_i·p_i| ("Physically Based
+  /// Rendering" 3rd ed. §3.9): what the secondary-ray offset (render/ray_offset.h) moves past.
+  glm::vec3 pointError{0.0f};
   const Material* material = nullptr;
   std::uint32_t mesh = 0;
   std::uint32_t triangle = 0;  ///< index within the mesh
+  std::uint32_t prim = 0;      ///< global triangle id (SceneGeometry::triangle)
 };
 
 /// Every mesh's triangles in mesh order: the list (and so the triangle ids) SceneGeometry builds
@@ -39,6 +40,8 @@ class SceneGeometry {
   const Accelerator& accelerator() const { return *accelerator_; }
   std::size_t triangleCount() const { return meshOfPrim_.size(); }
   SurfaceHit surface(const kdt::Hit& hit) const;
+  /// The vertices of global triangle `prim`, as the accelerator has them.
+  kdt::Triangle triangle(std::uint32_t prim) const;
 
  private:
   const Scene& scene_;

@@ -41,10 +41,6 @@ void validate(const Scene& scene) {
   }
 }
 
-float maxAbs(glm::vec3 v) {
-  return std::max(std::fabs(v.x), std::max(std::fabs(v.y), std::fabs(v.z)));
-}
-
 /// Normalises, or returns `fallback` when the vector has no direction (zero or non-finite length).
 glm::vec3 unitOr(glm::vec3 v, glm::vec3 fallback) {
   const float len = glm::length(v);
@@ -74,9 +70,16 @@ SceneGeometry::SceneGeometry(const Scene& scene, const AcceleratorOptions& optio
   accelerator_ = makeAccelerator(sceneTriangles(scene), options);
 }
 
+kdt::Triangle SceneGeometry::triangle(std::uint32_t prim) const {
+  const Mesh& mesh = scene_.meshes[meshOfPrim_.at(prim)];
+  const glm::uvec3 t = mesh.triangles[prim - firstPrim_[meshOfPrim_[prim]]];
+  return {toKdt(mesh.positions[t.x]), toKdt(mesh.positions[t.y]), toKdt(mesh.positions[t.z])};
+}
+
 SurfaceHit SceneGeometry::surface(const kdt::Hit& hit) const {
   SurfaceHit s;
   s.mesh = meshOfPrim_.at(hit.prim);
+  s.prim = hit.prim;
   s.triangle = hit.prim - firstPrim_[s.mesh];
   const Mesh& mesh = scene_.meshes[s.mesh];
   s.material = &scene_.materials[std::size_t(mesh.material)];
@@ -86,7 +89,8 @@ SurfaceHit SceneGeometry::surface(const kdt::Hit& hit) const {
   const float w = 1.0f - hit.u - hit.v;
 
   s.position = w * p0 + hit.u * p1 + hit.v * p2;
-  s.magnitude = std::max(maxAbs(p0), std::max(maxAbs(p1), maxAbs(p2)));
+  s.pointError =
+      kdt::gammaBound(7) * (glm::abs(w * p0) + glm::abs(hit.u * p1) + glm::abs(hit.v * p2));
   // The tracer only hits non-degenerate triangles, so the cross product has a direction; the
   // fallback keeps a hand-made Hit on a degenerate one from producing NaN.
   s.geometricNormal = unitOr(glm::cross(p1 - p0, p2 - p0), glm::vec3(0.0f, 0.0f, 1.0f));

@@ -34,9 +34,9 @@ WhittedIntegrator::WhittedIntegrator(const Scene& scene, const SceneGeometry& ge
     : scene_(scene), geometry_(geometry), maxDepth_(maxDepth), skipping_(skipping) {}
 
 glm::vec3 WhittedIntegrator::trace(const kdt::Ray& ray, int depth, RayCounts& counts,
-                                   const PathWeight& weight) const {
+                                   const PathWeight& weight, float tMin) const {
   const kdt::Hit hit =
-      geometry_.accelerator().intersect(ray, 0.0f, std::numeric_limits<float>::infinity());
+      geometry_.accelerator().intersect(ray, tMin, std::numeric_limits<float>::infinity());
   if (!hit.valid())
     return skyRadiance(scene_.sky, scene_.background, {ray.dir.x, ray.dir.y, ray.dir.z});
   return shade(geometry_.surface(hit), {ray.dir.x, ray.dir.y, ray.dir.z}, depth, counts, weight);
@@ -104,8 +104,8 @@ bool WhittedIntegrator::worthTracing(const PathWeight& w) const {
 
 glm::vec3 WhittedIntegrator::spawn(const SurfaceHit& hit, glm::vec3 dir, int depth,
                                    const PathWeight& weight, RayCounts& counts) const {
-  const glm::vec3 org = offsetRayOrigin(hit.position, hit.geometricNormal, hit.magnitude, dir);
-  return trace({toKdt(org), toKdt(dir)}, depth + 1, counts, weight);
+  const kdt::Ray ray{toKdt(offsetRayOrigin(hit, dir)), toKdt(dir)};
+  return trace(ray, depth + 1, counts, weight, spawnedRayTMin(ray, geometry_.triangle(hit.prim)));
 }
 
 glm::vec3 WhittedIntegrator::directLight(const SurfaceHit& hit, glm::vec3 n, glm::vec3 toViewer,
@@ -117,14 +117,12 @@ glm::vec3 WhittedIntegrator::directLight(const SurfaceHit& hit, glm::vec3 n, glm
   glm::vec3 sum(0.0f);
   for (const Light& light : scene_.lights) {
     glm::vec3 toLight;
-    float tMax = std::numeric_limits<float>::infinity();
     glm::vec3 intensity = light.intensity;
     if (light.type == Light::Type::Point) {
       toLight = light.position - hit.position;
       const float d2 = glm::dot(toLight, toLight);
       if (!(d2 > 0.0f)) continue;
       if (light.inverseSquare) intensity /= d2;
-      tMax = kShadowRayEnd;  // toLight is unnormalised: t = 1 is the light
     } else {
       toLight = -light.direction;
     }
@@ -141,19 +139,25 @@ glm::vec3 WhittedIntegrator::directLight(const SurfaceHit& hit, glm::vec3 n, glm
       ++counts.skipped.shadow;
       continue;
     }
-    if (!unoccluded(hit, toLight, tMax, counts)) continue;
+    if (!unoccluded(hit, light, toLight, counts)) continue;
     sum += term;
   }
   return sum;
 }
 
-bool WhittedIntegrator::unoccluded(const SurfaceHit& hit, glm::vec3 toLight, float tMax,
+bool WhittedIntegrator::unoccluded(const SurfaceHit& hit, const Light& light, glm::vec3 toLight,
                                    RayCounts& counts) const {
   ++counts.shadow;
-  const glm::vec3 org = offsetRayOrigin(hit.position, hit.geometricNormal, hit.magnitude, toLight);
-  // The offset origin is a few ulps from the hit point, so the segment to the light keeps its
-  // direction vector toLight: t = 1 is (almost exactly) the light.
-  return !geometry_.accelerator().occluded({toKdt(org), toKdt(toLight)}, 0.0f, tMax);
+  const glm::vec3 org = offsetRayOrigin(hit, toLight);
+  if (light.type != Light::Type::Point) {
+    const kdt::Ray ray{toKdt(org), toKdt(toLight)};
+    return !geometry_.accelerator().occluded(ray, spawnedRayTMin(ray, geometry_.triangle(hit.prim)),
+                                             std::numeric_limits<float>::infinity());
+  }
+  // From the offset origin to the light, stopping short of it by its error bound and by the
+  // closest hit's own t error, hence a closest-hit query (render/ray_offset.h).
+  return !shadowSegmentBlocked(geometry_, org, shadowSegmentTo(org, light.position),
+                               geometry_.triangle(hit.prim));
 }
 
 }  // namespace kdtrace

@@ -46,9 +46,10 @@ class WhittedIntegrator {
 
   /// Radiance along `ray` (unit direction), which is at recursion depth `depth` (0: primary) and
   /// reaches its pixel with `weight`. Counts the shadow, reflection and refraction rays it spawns
-  /// and those it skips; the caller counts `ray` itself.
-  glm::vec3 trace(const kdt::Ray& ray, int depth, RayCounts& counts,
-                  const PathWeight& weight = {}) const;
+  /// and those it skips; the caller counts `ray` itself. Hits before `tMin` are not counted (a
+  /// spawned ray's start, render/ray_offset.h).
+  glm::vec3 trace(const kdt::Ray& ray, int depth, RayCounts& counts, const PathWeight& weight = {},
+                  float tMin = 0.0f) const;
 
   /// The shaded colour of a known hit seen along unit direction `dir`.
   glm::vec3 shade(const SurfaceHit& hit, glm::vec3 dir, int depth, RayCounts& counts,
@@ -57,7 +58,9 @@ class WhittedIntegrator {
  private:
   glm::vec3 directLight(const SurfaceHit& hit, glm::vec3 n, glm::vec3 toViewer, glm::vec3 kd,
                         RayCounts& counts) const;
-  bool unoccluded(const SurfaceHit& hit, glm::vec3 toLight, float tMax, RayCounts& counts) const;
+  /// Casts the shadow ray from `hit` towards `light` (along `toLight` for a directional one).
+  bool unoccluded(const SurfaceHit& hit, const Light& light, glm::vec3 toLight,
+                  RayCounts& counts) const;
   glm::vec3 spawn(const SurfaceHit& hit, glm::vec3 dir, int depth, const PathWeight& weight,
                   RayCounts& counts) const;
   /// Whether a secondary ray of this path weight can change the image (or, with a minimum
