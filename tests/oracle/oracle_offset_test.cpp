@@ -60,7 +60,7 @@ std::pair<Q, Q> planeDistanceAndReach(const kdt::Triangle& t, kdt::Vec3 x, kdt::
 
 struct SpawnTally {
   std::size_t hits = 0, pointsOffPlane = 0, originsOnWrongSide = 0, originsWithinBound = 0,
-              rehits = 0, rays = 0;
+              offsetsBeyondBound = 0, rehits = 0, rays = 0;
 };
 
 /// One hit on `t`: its point, its two offset origins, and `spawn` rays from each side.
@@ -91,7 +91,17 @@ void spawnFrom(const kdt::Triangle& t, std::mt19937& rng, std::size_t spawn, Spa
     const auto [od, oreach] = planeDistanceAndReach(t, org, bound);
     if (!(side > 0 ? od > 0 : od < 0) && ++tally.originsOnWrongSide <= 3)
       ADD_FAILURE() << "offset origin not on the side it leaves to, from " << describe(primary);
+    // The origin need only be beyond the plane (p itself may lie up to the bound off it); how
+    // often it is also beyond the bound is printed. Each component moves by at most
+    // |n_i|·dot(|n|, e) plus two ulps of itself (docs/exactness.md).
     tally.originsWithinBound += CGAL::abs(od) <= oreach;
+    const float d = glm::dot(glm::abs(ng), toGlm(bound));
+    for (int k = 0; k < 3; ++k) {
+      const float moved = std::fabs(org[k] - p[k]);
+      const float ulp = std::nextafter(std::fabs(org[k]) + moved, kInf) - std::fabs(org[k]);
+      if (!(moved <= std::fabs(ng[k]) * d + 2.0f * ulp) && ++tally.offsetsBeyondBound <= 3)
+        ADD_FAILURE() << "component " << k << " moved " << moved << " from " << describe(primary);
+    }
     for (std::size_t i = 0; i < spawn; ++i) {
       // Half in random directions of that hemisphere, half toward random points on that side.
       kdt::Vec3 dir{n01(rng), n01(rng), n01(rng)};
@@ -116,12 +126,13 @@ TEST(Offset, SpawnedRaysNeverReHitTheirTriangleAtMagnitudes1eMinus8To1e8) {
   std::cout << tally.hits << " hits, " << tally.rays << " spawned rays: " << tally.rehits
             << " re-hits, " << tally.pointsOffPlane << " points beyond their bound, "
             << tally.originsOnWrongSide << " origins on the wrong side, "
-            << tally.originsWithinBound << " origins not beyond the point's error bound\n";
+            << tally.originsWithinBound << " origins not beyond the point's error bound, "
+            << tally.offsetsBeyondBound << " offset components beyond |n_i|·d + 2 ulps\n";
   EXPECT_GE(tally.hits, 990u);
   EXPECT_EQ(tally.rehits, 0u);
   EXPECT_EQ(tally.pointsOffPlane, 0u);
   EXPECT_EQ(tally.originsOnWrongSide, 0u);
-  EXPECT_EQ(tally.originsWithinBound, 0u);
+  EXPECT_EQ(tally.offsetsBeyondBound, 0u);
 }
 
 }  // namespace
