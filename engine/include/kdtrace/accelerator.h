@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <span>
 #include <string>
@@ -46,6 +47,10 @@ struct AcceleratorOptions {
   AcceleratorKind kind = AcceleratorKind::KdTree;
   kdt::TriangleTest triangleTest = kdt::TriangleTest::Watertight;
   int threads = 0;  ///< build threads; 0 = all cores
+  /// When set, makeAccelerator returns build(triangles) instead, whatever `kind`: renders through
+  /// a caller's own Accelerator (the exact reference of tests/oracle, docs/exactness.md). It must
+  /// not return null and must answer with ids into `triangles`.
+  std::function<std::unique_ptr<Accelerator>(std::vector<kdt::Triangle> triangles)> build;
 };
 
 std::unique_ptr<Accelerator> makeAccelerator(std::vector<kdt::Triangle> triangles,

@@ -135,6 +135,11 @@ bool acceleratorAvailable(AcceleratorKind kind) {
 
 std::unique_ptr<Accelerator> makeAccelerator(std::vector<kdt::Triangle> triangles,
                                              const AcceleratorOptions& options) {
+  if (options.build) {
+    std::unique_ptr<Accelerator> custom = options.build(std::move(triangles));
+    if (!custom) throw std::invalid_argument("AcceleratorOptions::build returned no accelerator");
+    return custom;
+  }
   // Embree has its own (robust) triangle test; --triangle-test applies to ours.
   if (options.kind == AcceleratorKind::Embree)
     return makeEmbreeAccelerator(triangles, options.threads);
