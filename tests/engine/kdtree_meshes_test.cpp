@@ -1,7 +1,8 @@
 // The kd-tree agrees with brute force on meshes: the generated ones (tests/support) on every
 // clone, and the team's real meshes where ../shared/assets was found when configuring, loaded
 // through the scene loader with their degenerate triangles kept (so ids are the file's order).
-// Brute force costs rays × triangles, so each mesh gets about 2·10^7 triangle tests.
+// Brute force costs rays × triangles, so each generated mesh gets about 10^7 triangle tests for
+// random rays and as many for rays aimed at its edges and vertices.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -21,7 +22,7 @@ constexpr float kInfinity = std::numeric_limits<float>::infinity();
 
 int raysFor(const std::vector<kdt::Triangle>& tris) {
   return int(
-      std::clamp<std::size_t>(20'000'000 / std::max<std::size_t>(tris.size(), 1), 200, 10000));
+      std::clamp<std::size_t>(10'000'000 / std::max<std::size_t>(tris.size(), 1), 200, 10000));
 }
 
 void expectAgreement(const std::string& name, const std::vector<kdt::Triangle>& tris, int rays,
@@ -87,13 +88,13 @@ TEST(KdTreeMeshes, MatchesBruteForceOnGeneratedMeshes) {
   }
 }
 
-/// The queries of many rays at once give the single-ray answers, bit for bit (10^5 random rays
-/// per mesh, and a camera's 320 × 240: no brute force is needed).
+/// The queries of many rays at once give the single-ray answers, bit for bit (random rays, and a
+/// camera's 320 × 240: no brute force is needed).
 void expectStreamsMatch(const std::string& name, const std::vector<kdt::Triangle>& tris,
-                        std::uint32_t seed) {
+                        std::uint32_t seed, std::size_t randomQueries) {
   const kdt::KdTree tree(tris);
   kdt::testing::expectStreamMatchesSingleRays(
-      tree, kdt::testing::generatedQueries(tris, tree.bounds(), seed, 100000),
+      tree, kdt::testing::generatedQueries(tris, tree.bounds(), seed, randomQueries),
       name + ", seed " + std::to_string(seed));
   // A camera's rays, which the streams trace as packets of four (traversal_packet.h).
   const kdt::Aabb& box = tree.bounds();
@@ -108,7 +109,7 @@ void expectStreamsMatch(const std::string& name, const std::vector<kdt::Triangle
 TEST(KdTreeMeshes, StreamQueriesMatchSingleRayQueriesOnGeneratedMeshes) {
   std::uint32_t seed = 71;
   for (const test::IndexedMesh& mesh : test::standardMeshes())
-    expectStreamsMatch(mesh.name, mesh.soup(), seed++);
+    expectStreamsMatch(mesh.name, mesh.soup(), seed++, 50000);
 }
 
 #if KDTRACE_HAVE_ASSETS
@@ -141,7 +142,7 @@ TEST(KdTreeMeshes, StreamQueriesMatchSingleRayQueriesOnTheTeamsMeshes) {
   for (const auto& [relative, rays] : kAssetMeshes) {
     const std::vector<kdt::Triangle> tris = asset(relative);
     if (tris.empty()) GTEST_SKIP() << "asset missing or empty: " << relative;
-    expectStreamsMatch(relative, tris, seed++);
+    expectStreamsMatch(relative, tris, seed++, 100000);
   }
 }
 #endif

@@ -10,11 +10,16 @@
 #include <CGAL/AABB_traits.h>
 #include <CGAL/AABB_tree.h>
 #include <CGAL/AABB_triangle_primitive.h>
+#include <CGAL/Exact_integer.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Exact_rational.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
+#include <initializer_list>
 #include <iterator>
+#include <limits>
 #include <optional>
 #include <vector>
 
@@ -48,29 +53,71 @@ struct ExactPlaneHit {
   Q b0, b1, b2;  ///< barycentrics of the ray-plane point; all ≥ 0 iff the triangle is touched
 };
 
+namespace exact_detail {
+using Z = CGAL::Exact_integer;
+struct V {
+  Z x, y, z;
+};
+inline V sub(const V& a, const V& b) {
+  return {Z(a.x - b.x), Z(a.y - b.y), Z(a.z - b.z)};
+}
+inline V scaled(const V& a, const Z& s) {
+  return {Z(a.x * s), Z(a.y * s), Z(a.z * s)};
+}
+inline V cross(const V& a, const V& b) {
+  return {Z(a.y * b.z - a.z * b.y), Z(a.z * b.x - a.x * b.z), Z(a.x * b.y - a.y * b.x)};
+}
+inline Z dot(const V& a, const V& b) {
+  return Z(a.x * b.x + a.y * b.y + a.z * b.z);
+}
+
+/// The points as integer vectors with one common power of two: every float is m·2^e with an
+/// integer m, and scaling all the inputs by the same 2^k changes neither t nor the barycentrics.
+inline std::vector<V> integerPoints(std::initializer_list<kdt::Vec3> points) {
+  std::vector<std::pair<std::int64_t, int>> parts;  // mantissa, exponent
+  int least = std::numeric_limits<int>::max();
+  for (const kdt::Vec3& p : points)
+    for (int k = 0; k < 3; ++k) {
+      int e = 0;
+      const double f = std::frexp(double(p[k]), &e);
+      parts.push_back({std::int64_t(std::ldexp(f, 53)), e - 53});
+      if (f != 0.0) least = std::min(least, e - 53);
+    }
+  std::vector<V> out;
+  for (std::size_t i = 0; i < parts.size(); i += 3) {
+    Z c[3];
+    for (int k = 0; k < 3; ++k) {
+      const auto [m, e] = parts[i + k];
+      c[k] = Z(m);
+      if (m != 0) c[k] <<= unsigned(e - least);
+    }
+    out.push_back({c[0], c[1], c[2]});
+  }
+  return out;
+}
+}  // namespace exact_detail
+
+/// In integers (no rational normalisation until the three final quotients): with den = n·d,
+/// x·den = o·den + d·(n·(p0 − o)) is an integer vector, and so is (p_i − x)·den.
 inline ExactPlaneHit exactPlaneHit(const kdt::Triangle& tri, const kdt::Ray& ray) {
-  struct V {
-    Q x, y, z;
-  };
-  auto v = [](kdt::Vec3 p) { return V{Q(double(p.x)), Q(double(p.y)), Q(double(p.z))}; };
-  auto sub = [](const V& a, const V& b) -> V { return V{a.x - b.x, a.y - b.y, a.z - b.z}; };
-  auto cross = [](const V& a, const V& b) -> V {
-    return V{a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
-  };
-  auto dot = [](const V& a, const V& b) -> Q { return a.x * b.x + a.y * b.y + a.z * b.z; };
-  const V p0 = v(tri.v0), p1 = v(tri.v1), p2 = v(tri.v2), o = v(ray.org), d = v(ray.dir);
+  using namespace exact_detail;
+  const std::vector<V> v = integerPoints({tri.v0, tri.v1, tri.v2, ray.org, ray.dir});
+  const V &p0 = v[0], &p1 = v[1], &p2 = v[2], &o = v[3], &d = v[4];
   const V n = cross(sub(p1, p0), sub(p2, p0));
   ExactPlaneHit h;
-  const Q den = dot(n, d);
+  const Z den = dot(n, d);
   if (den == 0) {
     h.inPlane = true;
     return h;
   }
-  h.t = dot(n, sub(p0, o)) / den;
-  const V x{o.x + h.t * d.x, o.y + h.t * d.y, o.z + h.t * d.z};
-  const Q area = dot(n, n);
-  h.b0 = dot(n, cross(sub(p1, x), sub(p2, x))) / area;
-  h.b1 = dot(n, cross(sub(p2, x), sub(p0, x))) / area;
+  const Z num = dot(n, sub(p0, o));
+  h.t = Q(num) / Q(den);
+  const V xd = {Z(o.x * den + d.x * num), Z(o.y * den + d.y * num), Z(o.z * den + d.z * num)};
+  const V q0 = sub(scaled(p0, den), xd), q1 = sub(scaled(p1, den), xd),
+          q2 = sub(scaled(p2, den), xd);
+  const Q area(Z(dot(n, n) * den * den));
+  h.b0 = Q(dot(n, cross(q1, q2))) / area;
+  h.b1 = Q(dot(n, cross(q2, q0))) / area;
   h.b2 = 1 - h.b0 - h.b1;
   return h;
 }

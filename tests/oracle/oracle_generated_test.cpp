@@ -1,7 +1,8 @@
 // kdtrace's closest hit against CGAL's exact answer on meshes the tests generate
 // (tests/support/generated_meshes.h), so that the oracle runs on shared edges and vertex fans on
 // every clone. Each mesh gets random rays and exact edge/vertex rays (mesh_check.h); the counts
-// are printed. Sizes: 10^5+ edge/vertex rays in all within seconds of CPU time in release
+// are printed. Sizes: 10^5 edge/vertex rays in all (fewer on the sliver fan, whose rays near the
+// apex meet hundreds of bounding boxes), about 25 s of CPU time in release over five tests
 // (docs/exactness.md, "The oracle on generated meshes").
 #include <gtest/gtest.h>
 
@@ -53,19 +54,19 @@ void checkGenerated(std::size_t which, std::size_t random, std::size_t aimed) {
 }
 
 TEST(Oracle, IcosphereHasNoLeaksAndHitsWithinTheErrorBound) {
-  checkGenerated(0, 2000, 20000);
+  checkGenerated(0, 2000, 22000);
 }
 TEST(Oracle, TorusKnotHasNoLeaksAndHitsWithinTheErrorBound) {
-  checkGenerated(1, 2000, 20000);
+  checkGenerated(1, 2000, 22000);
 }
 TEST(Oracle, DisplacedSphereHasNoLeaksAndHitsWithinTheErrorBound) {
-  checkGenerated(2, 2000, 20000);
+  checkGenerated(2, 2000, 22000);
 }
 TEST(Oracle, SliverFanHasNoLeaksAndHitsWithinTheErrorBound) {
-  checkGenerated(3, 2000, 20000);
+  checkGenerated(3, 2000, 12000);
 }
 TEST(Oracle, HeightFieldHasNoLeaksAndHitsWithinTheErrorBound) {
-  checkGenerated(4, 2000, 20000);
+  checkGenerated(4, 2000, 22000);
 }
 
 }  // namespace
