@@ -15,7 +15,7 @@ namespace kdtrace::oracle {
 namespace {
 
 /// The generated meshes are what their header says: closed (each directed edge has exactly one
-/// reverse twin) except the height field's border, and wound outward (positive exact volume).
+/// reverse twin) except the height field's border, and wound outward (positive volume).
 TEST(GeneratedMeshes, AreClosedAndWoundOutwardExceptTheHeightFieldsBorder) {
   for (const test::IndexedMesh& mesh : test::standardMeshes()) {
     std::map<std::pair<std::uint32_t, std::uint32_t>, int> directed;
@@ -35,16 +35,16 @@ TEST(GeneratedMeshes, AreClosedAndWoundOutwardExceptTheHeightFieldsBorder) {
     EXPECT_EQ(unpaired, 0u) << mesh.name;
     EXPECT_EQ(adjacency.edges.size() * 2, mesh.triangles.size() * 3) << mesh.name;
     EXPECT_EQ(adjacency.vertices.size(), mesh.positions.size()) << mesh.name;
-    // Six times the signed volume: Σ v0 · (v1 × v2), exactly.
-    Q volume = 0;
+    // Six times the signed volume, Σ v0 · (v1 × v2), in double: of order 1 against rounding
+    // errors of order 10^-12.
+    double volume = 0;
     for (const kdt::Triangle& t : mesh.soup()) {
-      const K::Vector_3 a(t.v0.x, t.v0.y, t.v0.z), b(t.v1.x, t.v1.y, t.v1.z),
-          c(t.v2.x, t.v2.y, t.v2.z);
-      volume += Q(a.x()) * (Q(b.y()) * c.z() - Q(b.z()) * c.y()) +
-                Q(a.y()) * (Q(b.z()) * c.x() - Q(b.x()) * c.z()) +
-                Q(a.z()) * (Q(b.x()) * c.y() - Q(b.y()) * c.x());
+      const double a[3] = {t.v0.x, t.v0.y, t.v0.z}, b[3] = {t.v1.x, t.v1.y, t.v1.z},
+                   c[3] = {t.v2.x, t.v2.y, t.v2.z};
+      volume += a[0] * (b[1] * c[2] - b[2] * c[1]) + a[1] * (b[2] * c[0] - b[0] * c[2]) +
+                a[2] * (b[0] * c[1] - b[1] * c[0]);
     }
-    EXPECT_GT(volume, 0) << mesh.name << " is wound inward";
+    EXPECT_GT(volume, 0.1) << mesh.name << " is wound inward";
   }
 }
 
