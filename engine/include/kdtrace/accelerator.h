@@ -49,8 +49,9 @@ struct AcceleratorOptions {
   int threads = 0;  ///< build threads; 0 = all cores
   /// When set, makeAccelerator returns build(triangles) instead, whatever `kind`: renders through
   /// a caller's own Accelerator (the exact reference of tests/oracle, docs/exactness.md). It must
-  /// not return null and must answer with ids into `triangles`.
-  std::function<std::unique_ptr<Accelerator>(std::vector<kdt::Triangle> triangles)> build;
+  /// not return null and must answer with ids into `triangles`. (Its initializer keeps
+  /// designated initializers that leave it out free of -Wmissing-field-initializers.)
+  std::function<std::unique_ptr<Accelerator>(std::vector<kdt::Triangle> triangles)> build = nullptr;
 };
 
 std::unique_ptr<Accelerator> makeAccelerator(std::vector<kdt::Triangle> triangles,
