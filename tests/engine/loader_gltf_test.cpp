@@ -53,6 +53,8 @@ std::string triangleGltf(const std::string& nodes = R"([{"mesh": 0}])",
          extra + "}";
 }
 
+// On the team's assets; compiled only where they were found (tests/CMakeLists.txt).
+#if KDTRACE_HAVE_ASSETS
 TEST(LoaderGltf, SampleAssetsHaveTheirTriangleCounts) {
   const std::pair<const char*, std::size_t> assets[] = {
       {"gltf/BoxTextured/BoxTextured.gltf", 12},
@@ -90,6 +92,7 @@ TEST(LoaderGltf, BaseColourTexturesComeFromFilesAndEmbeddedImages) {
   EXPECT_EQ(h.textures[0].width, 2048);
   EXPECT_EQ(h.textures[0].texels.size(), std::size_t(2048) * 2048);
 }
+#endif
 
 TEST(LoaderGltf, UrisLeavingTheFolderAreRefused) {
   ScratchDir dir;

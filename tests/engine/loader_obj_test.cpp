@@ -144,6 +144,8 @@ TEST(LoaderObj, MissingFileIsAnInputError) {
   expectInputError(dir.path() / "nothing.obj", {"not found"});
 }
 
+// On the team's assets; compiled only where they were found (tests/CMakeLists.txt).
+#if KDTRACE_HAVE_ASSETS
 TEST(LoaderObj, StanfordBunnyHasAllItsTriangles) {
   const auto file = assetsDir() / "meshes" / "stanford-bunny.obj";
   if (!std::filesystem::exists(file)) GTEST_SKIP() << "asset missing: " << file;
@@ -153,7 +155,10 @@ TEST(LoaderObj, StanfordBunnyHasAllItsTriangles) {
   EXPECT_EQ(s.triangleCount() + s.loadStats.degenerateTrianglesDropped, 69451u);
   EXPECT_EQ(s.loadStats.normalsComputed, s.meshes.size()) << "the bunny has no vn";
 }
+#endif
 
+// On the team's assets; compiled only where they were found (tests/CMakeLists.txt).
+#if KDTRACE_HAVE_ASSETS
 TEST(LoaderObj, CornellBoxQuadsAndMaterialsLoad) {
   const auto file = assetsDir() / "meshes" / "cornell-box" / "CornellBox-Original.obj";
   if (!std::filesystem::exists(file)) GTEST_SKIP() << "asset missing: " << file;
@@ -161,6 +166,7 @@ TEST(LoaderObj, CornellBoxQuadsAndMaterialsLoad) {
   EXPECT_EQ(s.triangleCount(), 36u);
   EXPECT_GT(s.materials.size(), 3u);
 }
+#endif
 
 }  // namespace
 }  // namespace kdtrace

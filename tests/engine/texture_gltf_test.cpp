@@ -99,6 +99,8 @@ TEST(TextureGltf, MetallicRoughnessTextureScalesTheFactorsByItsMean) {
       << "without the texture, metallicFactor 1 is pure metal";
 }
 
+// On the team's assets; compiled only where they were found (tests/CMakeLists.txt).
+#if KDTRACE_HAVE_ASSETS
 TEST(TextureGltf, DamagedHelmetIsTexturedAndNotPureMetal) {
   const auto helmet = testing::assetsDir() / "gltf/DamagedHelmet/DamagedHelmet.glb";
   if (!std::filesystem::exists(helmet)) GTEST_SKIP() << "no " << helmet;
@@ -108,6 +110,7 @@ TEST(TextureGltf, DamagedHelmetIsTexturedAndNotPureMetal) {
   EXPECT_GT(m.kd.x, 0.2f) << "the base colour texture must show";
   EXPECT_LT(m.ks.x, 1.0f);
 }
+#endif
 
 }  // namespace
 }  // namespace kdtrace
