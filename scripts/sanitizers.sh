@@ -12,6 +12,9 @@ cd "$(dirname "$0")/.."
 jobs="${SANITIZER_JOBS:-$(nproc)}"
 runs="${SANITIZERS:-asan tsan}"
 tsan_filter="${TSAN_FILTER:-Render|Thread|TraceJob|Interrupt}"
+# Embree's own threads (TBB) are not instrumented, so TSan reports their allocator's frees as races
+# in libembree3: the Embree accelerator's tests run in the release and asan suites only.
+tsan_exclude="${TSAN_EXCLUDE:-Embree}"
 # The Xvfb viewer test drives llvmpipe, not our code, and takes minutes under ASan; Open MPI's own
 # libraries leak at exit (LeakSanitizer reports them in libopen-pal), so the MPI farm test runs in
 # the release suite only.
@@ -38,7 +41,7 @@ run_tsan() {
   cmake --preset tsan -DKDTRACE_BUILD_BENCH=OFF >/dev/null &&
     cmake --build --preset tsan -j "$jobs" --target kdtrace engine_tests kdtree_tests cli_tests \
       viewer_tests &&
-    ctest --preset tsan -j "$jobs" -R "$tsan_filter"
+    ctest --preset tsan -j "$jobs" -R "$tsan_filter" -E "$tsan_exclude"
 }
 
 for run in $runs; do
