@@ -8,6 +8,7 @@
 
 #include "render/adaptive.h"
 #include "render/camera_rays.h"
+#include "render/pixel_rays.h"
 #include "render/sampler.h"
 #include "render/thread_pool.h"
 #include "render/tiling.h"
@@ -71,21 +72,11 @@ struct ProgressiveRender::Impl {
 
   /// Exactly what render() traces for sample s of pixel (x, y).
   glm::vec3 sample(int x, int y, int s, RayCounts& counts) const {
-    glm::vec2 o = pixelSample(settings.aa, settings.spp, settings.seed, x, y, s);
-    if (settings.filter == PixelFilter::Tent) o = tentWarp(o);
-    ++counts.primary;
-    return integrator.trace(cameraRay(frame, float(x) + o.x, float(y) + o.y), 0, counts);
+    return tracePixelSample(settings, frame, integrator, x, y, s, counts);
   }
 
   void aovs(int x, int y, RayCounts& counts) {
-    const std::size_t i = index(x, y);
-    ++counts.primary;
-    const kdt::Ray ray = cameraRay(frame, float(x) + 0.5f, float(y) + 0.5f);
-    const kdt::Hit hit =
-        geometry.accelerator().intersect(ray, 0.0f, std::numeric_limits<float>::infinity());
-    image.depth[i] = hit.t;
-    image.primId[i] = hit.prim;
-    image.normal[i] = hit.valid() ? geometry.surface(hit).shadingNormal : glm::vec3(0.0f);
+    tracePixelAovs(frame, geometry, image, x, y, counts);
   }
 
   /// Samples [a, b) of the pixels of `r` added to the previous sums.

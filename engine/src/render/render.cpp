@@ -9,6 +9,7 @@
 #include "kdtrace/error.h"
 #include "render/adaptive.h"
 #include "render/camera_rays.h"
+#include "render/pixel_rays.h"
 #include "render/sampler.h"
 #include "render/thread_pool.h"
 #include "render/tiling.h"
@@ -30,10 +31,7 @@ struct TileRenderer {
   bool cancelled() const { return control.cancel && control.cancel->load(); }
 
   glm::vec3 sample(int x, int y, int s, RayCounts& counts) const {
-    glm::vec2 o = pixelSample(settings.aa, settings.spp, settings.seed, x, y, s);
-    if (settings.filter == PixelFilter::Tent) o = tentWarp(o);
-    ++counts.primary;
-    return integrator.trace(cameraRay(frame, float(x) + o.x, float(y) + o.y), 0, counts);
+    return tracePixelSample(settings, frame, integrator, x, y, s, counts);
   }
 
   glm::vec3 pixel(int x, int y, RayCounts& counts) const {
@@ -43,14 +41,7 @@ struct TileRenderer {
   }
 
   void aovs(int x, int y, RayCounts& counts) const {
-    const std::size_t i = std::size_t(y) * image.width + x;
-    ++counts.primary;
-    const kdt::Ray ray = cameraRay(frame, float(x) + 0.5f, float(y) + 0.5f);
-    const kdt::Hit hit =
-        geometry.accelerator().intersect(ray, 0.0f, std::numeric_limits<float>::infinity());
-    image.depth[i] = hit.t;
-    image.primId[i] = hit.prim;
-    image.normal[i] = hit.valid() ? geometry.surface(hit).shadingNormal : glm::vec3(0.0f);
+    tracePixelAovs(frame, geometry, image, x, y, counts);
   }
 
   void tile(const TileRect& r, RayCounts& counts) const {
