@@ -3,6 +3,8 @@
 //   I = I_a·k_a + Σ_i S_i·I_i·[k_d·max(0, N·L) + k_s·max(0, R·V)^shininess] + k_r·I_r + k_t·I_t
 // with Phong's specular term (R = L reflected about N), hard shadows S_i ∈ {0, 1} from one shadow
 // ray per light, and recursive mirror reflection and Snell refraction up to a maximum depth.
+// The terms of one hit are in render/shading.h; this integrator traces the rays they ask for
+// depth first, one accelerator query per ray.
 //
 // Simplifications, on purpose: every surface blocks shadow rays, glass included (no caustics or
 // coloured shadows); k_r and k_t are constant weights, not Fresnel terms; on total internal
@@ -15,28 +17,9 @@
 #include "kdtrace/scene.h"
 #include "kdtrace/scene_geometry.h"
 #include "kdtree/geometry.h"
+#include "render/shading.h"
 
 namespace kdtrace {
-
-/// Which rays the integrator leaves untraced (RenderSettings::skipZeroContribution, minWeight).
-struct RaySkipping {
-  bool zeroContribution = true;
-  float minWeight = 0.0f;
-};
-
-/// The weight a ray's radiance gets in its pixel: the product of the k_r / k_t along its path,
-/// and per channel whether none of them was exactly zero. A channel with a zero factor adds
-/// exactly nothing whatever the ray brings back (radiance is finite and non-negative), which the
-/// product alone cannot tell from an underflow.
-struct PathWeight {
-  glm::vec3 product{1.0f};
-  glm::bvec3 live{true};
-
-  PathWeight times(glm::vec3 w) const {
-    return {product * w,
-            glm::bvec3(live.x && w.x != 0.0f, live.y && w.y != 0.0f, live.z && w.z != 0.0f)};
-  }
-};
 
 class WhittedIntegrator {
  public:
@@ -56,30 +39,12 @@ class WhittedIntegrator {
                   const PathWeight& weight = {}) const;
 
  private:
-  glm::vec3 directLight(const SurfaceHit& hit, glm::vec3 n, glm::vec3 toViewer, glm::vec3 kd,
-                        RayCounts& counts) const;
-  /// Casts the shadow ray from `hit` towards `light` (along `toLight` for a directional one).
-  bool unoccluded(const SurfaceHit& hit, const Light& light, glm::vec3 toLight,
-                  RayCounts& counts) const;
-  glm::vec3 spawn(const SurfaceHit& hit, glm::vec3 dir, int depth, const PathWeight& weight,
-                  RayCounts& counts) const;
-  /// Whether a secondary ray of this path weight can change the image (or, with a minimum
-  /// weight, matters enough).
-  bool worthTracing(const PathWeight& weight) const;
+  glm::vec3 directLight(const HitShading& s, RayCounts& counts) const;
 
   const Scene& scene_;
   const SceneGeometry& geometry_;
   int maxDepth_;
   RaySkipping skipping_;
 };
-
-/// Mirror reflection of direction `d` about unit normal `n`.
-inline glm::vec3 reflectDirection(glm::vec3 d, glm::vec3 n) {
-  return d - 2.0f * glm::dot(d, n) * n;
-}
-
-/// Snell refraction of unit direction `d` through unit normal `n` (facing against d) with relative
-/// index eta = n_from / n_to. Returns false on total internal reflection.
-bool refractDirection(glm::vec3 d, glm::vec3 n, float eta, glm::vec3& out);
 
 }  // namespace kdtrace

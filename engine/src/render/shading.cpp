@@ -1,0 +1,177 @@
+#include "render/shading.h"
+
+#include <cmath>
+#include <limits>
+
+#include "render/ray_offset.h"
+#include "shading/sky.h"
+#include "shading/texture_sampling.h"
+
+namespace kdtrace {
+namespace {
+
+kdt::Vec3 toKdt(glm::vec3 v) {
+  return {v.x, v.y, v.z};
+}
+
+bool anyPositive(glm::vec3 v) {
+  return v.x > 0.0f || v.y > 0.0f || v.z > 0.0f;
+}
+
+/// Whether a secondary ray of this path weight can change the image (or, with a minimum weight,
+/// matters enough).
+bool worthTracing(const PathWeight& w, const RaySkipping& skipping) {
+  // A channel whose path has a zero factor gets 0 · (finite radiance) = 0 whatever this ray
+  // brings back; with no live channel the ray cannot change the pixel.
+  if (skipping.zeroContribution && !(w.live.x || w.live.y || w.live.z)) return false;
+  const float minW = skipping.minWeight;
+  return !(w.product.x < minW && w.product.y < minW && w.product.z < minW);
+}
+
+SecondaryRay spawned(const SceneGeometry& geometry, const HitShading& s, glm::vec3 dir,
+                     glm::vec3 weight, const PathWeight& path) {
+  const kdt::Ray ray{toKdt(offsetRayOrigin(*s.hit, dir)), toKdt(dir)};
+  return {ray, spawnedRayTMin(ray, geometry.triangle(s.hit->prim)), weight, path};
+}
+
+}  // namespace
+
+bool refractDirection(glm::vec3 d, glm::vec3 n, float eta, glm::vec3& out) {
+  const float cosI = -glm::dot(n, d);
+  const float sin2T = eta * eta * std::max(0.0f, 1.0f - cosI * cosI);
+  if (sin2T >= 1.0f) return false;
+  const float cosT = std::sqrt(1.0f - sin2T);
+  out = glm::normalize(eta * d + (eta * cosI - cosT) * n);
+  return true;
+}
+
+HitShading beginShading(const Scene& scene, const SurfaceHit& hit, glm::vec3 dir) {
+  const Material& m = *hit.material;
+  HitShading s;
+  s.hit = &hit;
+  s.dir = dir;
+  // Shade the side the ray arrives from.
+  s.n = glm::dot(hit.shadingNormal, dir) > 0.0f ? -hit.shadingNormal : hit.shadingNormal;
+  glm::vec3 texture(1.0f);
+  if (m.diffuseTexture >= 0)
+    texture = sampleBilinear(scene.textures[std::size_t(m.diffuseTexture)], hit.uv);
+  s.kd = m.kd * texture;
+  s.local = scene.ambient * m.ka * texture;
+  return s;
+}
+
+bool lightTerm(const SceneGeometry& geometry, const HitShading& s, const Light& light,
+               const RaySkipping& skipping, glm::vec3& term, ShadowQuery& query,
+               RayCounts& counts) {
+  const SurfaceHit& hit = *s.hit;
+  const Material& m = *hit.material;
+  const glm::vec3 toViewer = -s.dir;
+  glm::vec3 toLight;
+  glm::vec3 intensity = light.intensity;
+  if (light.type == Light::Type::Point) {
+    toLight = light.position - hit.position;
+    const float d2 = glm::dot(toLight, toLight);
+    if (!(d2 > 0.0f)) return false;
+    if (light.inverseSquare) intensity /= d2;
+  } else {
+    toLight = -light.direction;
+  }
+  const glm::vec3 l = glm::normalize(toLight);
+  const float cosTheta = glm::dot(s.n, l);
+  // The geometric side the viewer is on: a light on the other side is blocked by the surface
+  // itself, whatever the interpolated normal says.
+  const float viewerSide = glm::dot(hit.geometricNormal, toViewer);
+  if (!(cosTheta > 0.0f) || glm::dot(hit.geometricNormal, l) * viewerSide <= 0.0f) return false;
+  const glm::vec3 r = reflectDirection(-l, s.n);
+  const float rv = std::max(0.0f, glm::dot(r, toViewer));
+  term = intensity * (s.kd * cosTheta + m.ks * std::pow(rv, m.shininess));
+  // The sum of light terms starts at +0 and adds non-negative terms, so it is never -0 and adding
+  // an exact zero (k_d = k_s = 0, zero intensity, no highlight on a purely specular surface) leaves
+  // it bit-identical: the shadow ray could not change the image. A NaN term is not == 0.
+  if (skipping.zeroContribution && term == glm::vec3(0.0f)) {
+    ++counts.skipped.shadow;
+    return false;
+  }
+  ++counts.shadow;
+  const glm::vec3 org = offsetRayOrigin(hit, toLight);
+  query.leaves = hit.prim;
+  if (light.type != Light::Type::Point) {
+    query.ray = {toKdt(org), toKdt(toLight)};
+    query.tMin = spawnedRayTMin(query.ray, geometry.triangle(hit.prim));
+    query.tMax = std::numeric_limits<float>::infinity();
+    query.toPoint = false;
+    return true;
+  }
+  // From the offset origin to the light, stopping short of it by its error bound and by the
+  // closest hit's own t error, hence a closest-hit query (render/ray_offset.h).
+  const ShadowSegment seg = shadowSegmentTo(org, light.position);
+  query.ray = {toKdt(org), toKdt(seg.dir)};
+  query.tMin = spawnedRayTMin(query.ray, geometry.triangle(hit.prim));
+  query.tMax = 1.0f;
+  query.toPoint = true;
+  query.segmentEnd = seg.tMax;
+  return true;
+}
+
+bool shadowBlockedBy(const SceneGeometry& geometry, const ShadowQuery& query, const kdt::Hit& hit) {
+  if (!hit.valid()) return false;
+  return !query.toPoint ||
+         shadowHitBeforeEnd(query.ray, geometry.triangle(hit.prim), hit.t, query.segmentEnd);
+}
+
+bool shadowBlocked(const SceneGeometry& geometry, const ShadowQuery& query) {
+  if (!query.toPoint) return geometry.accelerator().occluded(query.ray, query.tMin, query.tMax);
+  return shadowBlockedBy(geometry, query,
+                         geometry.accelerator().intersect(query.ray, query.tMin, query.tMax));
+}
+
+int secondaryRays(const SceneGeometry& geometry, const HitShading& s, const PathWeight& path,
+                  const RaySkipping& skipping, SecondaryRay out[2], RayCounts& counts) {
+  const SurfaceHit& hit = *s.hit;
+  const Material& m = *hit.material;
+  const glm::vec3 dir = s.dir;
+  int count = 0;
+  // Interpolated normals can send a reflected or refracted ray to the wrong side of the actual
+  // triangle near silhouettes, where it would be trapped inside the object; there the geometric
+  // normal decides instead.
+  const glm::vec3 ng =
+      glm::dot(hit.geometricNormal, dir) > 0.0f ? -hit.geometricNormal : hit.geometricNormal;
+  glm::vec3 reflectWeight = m.kr;
+  if (anyPositive(m.kt)) {
+    // Entering or leaving is a property of the triangle's orientation, not of the interpolated
+    // normal: the geometric normal points out of the object.
+    const bool entering = glm::dot(dir, hit.geometricNormal) < 0.0f;
+    const float eta = entering ? 1.0f / m.ior : m.ior;
+    glm::vec3 refracted;
+    bool through = refractDirection(dir, s.n, eta, refracted);
+    if (through && glm::dot(refracted, ng) >= 0.0f)
+      through = refractDirection(dir, ng, eta, refracted);
+    if (through) {
+      if (const PathWeight w = path.times(m.kt); worthTracing(w, skipping)) {
+        ++counts.refraction;
+        out[count++] = spawned(geometry, s, refracted, m.kt, w);
+      } else {
+        ++counts.skipped.refraction;
+      }
+    } else {
+      reflectWeight += m.kt;  // total internal reflection
+    }
+  }
+  if (anyPositive(reflectWeight)) {
+    if (const PathWeight w = path.times(reflectWeight); worthTracing(w, skipping)) {
+      ++counts.reflection;
+      glm::vec3 reflected = reflectDirection(dir, s.n);
+      if (glm::dot(reflected, ng) <= 0.0f) reflected = reflectDirection(dir, ng);
+      out[count++] = spawned(geometry, s, reflected, reflectWeight, w);
+    } else {
+      ++counts.skipped.reflection;
+    }
+  }
+  return count;
+}
+
+glm::vec3 missRadiance(const Scene& scene, glm::vec3 dir) {
+  return skyRadiance(scene.sky, scene.background, dir);
+}
+
+}  // namespace kdtrace

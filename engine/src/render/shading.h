@@ -1,0 +1,100 @@
+// The terms of one hit of the Whitted model (render/whitted.h states it), shared by every
+// integrator so that they compute the same floats in the same order whatever order they trace
+// rays in: the local term, each light's unshadowed term with the shadow ray that decides it, and
+// the secondary rays with their weights. A hit's colour is
+//   local + Σ_lights (unblocked ? term : 0) + Σ_secondary weight · radiance(ray)
+// summed left to right, lights in scene order, the refraction ray before the reflection ray.
+#pragma once
+
+#include <glm/glm.hpp>
+
+#include "kdtrace/render.h"
+#include "kdtrace/scene.h"
+#include "kdtrace/scene_geometry.h"
+#include "kdtree/geometry.h"
+
+namespace kdtrace {
+
+/// Which rays an integrator leaves untraced (RenderSettings::skipZeroContribution, minWeight).
+struct RaySkipping {
+  bool zeroContribution = true;
+  float minWeight = 0.0f;
+};
+
+/// The weight a ray's radiance gets in its pixel: the product of the k_r / k_t along its path,
+/// and per channel whether none of them was exactly zero. A channel with a zero factor adds
+/// exactly nothing whatever the ray brings back (radiance is finite and non-negative), which the
+/// product alone cannot tell from an underflow.
+struct PathWeight {
+  glm::vec3 product{1.0f};
+  glm::bvec3 live{true};
+
+  PathWeight times(glm::vec3 w) const {
+    return {product * w,
+            glm::bvec3(live.x && w.x != 0.0f, live.y && w.y != 0.0f, live.z && w.z != 0.0f)};
+  }
+};
+
+/// What the terms of one hit share.
+struct HitShading {
+  const SurfaceHit* hit = nullptr;
+  glm::vec3 dir{0.0f};    ///< unit direction of the arriving ray
+  glm::vec3 n{0.0f};      ///< shading normal on the side the ray arrives from
+  glm::vec3 kd{0.0f};     ///< diffuse reflectance, textured
+  glm::vec3 local{0.0f};  ///< what needs no ray: the ambient term
+};
+
+HitShading beginShading(const Scene& scene, const SurfaceHit& hit, glm::vec3 dir);
+
+/// A shadow ray. Directional lights: any hit in [tMin, tMax = ∞). Point lights: the closest hit
+/// in [tMin, tMax = 1] of the segment to the light, which blocks only before the segment's end
+/// (render/ray_offset.h, shadowHitBeforeEnd).
+struct ShadowQuery {
+  kdt::Ray ray;
+  float tMin = 0.0f, tMax = 0.0f;
+  bool toPoint = false;
+  float segmentEnd = 0.0f;   ///< toPoint: ShadowSegment::tMax
+  std::uint32_t leaves = 0;  ///< the triangle the ray leaves
+};
+
+/// Light `light`'s term at the hit before shadowing, and the shadow ray that decides whether it
+/// is added. False when the light cannot add anything: behind the surface, or (with
+/// zero-contribution skipping) a term exactly zero, counted as a skipped shadow ray. A true answer
+/// counts the shadow ray.
+bool lightTerm(const SceneGeometry& geometry, const HitShading& s, const Light& light,
+               const RaySkipping& skipping, glm::vec3& term, ShadowQuery& query, RayCounts& counts);
+
+/// Whether `query` is blocked, given the accelerator's answer to it: for a point light the closest
+/// hit, for a directional one any hit (valid() or not).
+bool shadowBlockedBy(const SceneGeometry& geometry, const ShadowQuery& query, const kdt::Hit& hit);
+
+/// The same, asking the accelerator for this one ray.
+bool shadowBlocked(const SceneGeometry& geometry, const ShadowQuery& query);
+
+/// A reflection or refraction ray of a hit.
+struct SecondaryRay {
+  kdt::Ray ray;
+  float tMin = 0.0f;
+  glm::vec3 weight{0.0f};  ///< multiplies the ray's radiance in the hit's colour
+  PathWeight path;         ///< the ray's weight in its pixel
+};
+
+/// The secondary rays of a hit whose ray arrived with path weight `path`, in the order their
+/// radiance is added: the refraction ray, then the reflection ray (which takes k_t too on total
+/// internal reflection). Returns how many (0 to 2); counts them, and the ones it skips.
+int secondaryRays(const SceneGeometry& geometry, const HitShading& s, const PathWeight& path,
+                  const RaySkipping& skipping, SecondaryRay out[2], RayCounts& counts);
+
+/// Radiance of a ray that leaves the scene along unit direction `dir`.
+glm::vec3 missRadiance(const Scene& scene, glm::vec3 dir);
+
+/// Mirror reflection of direction `d` about unit normal `n`.
+inline glm::vec3 reflectDirection(glm::vec3 d, glm::vec3 n) {
+  return d - 2.0f * glm::dot(d, n) * n;
+}
+
+/// Snell refraction of unit direction `d` through unit normal `n` (facing against d) with relative
+/// index eta = n_from / n_to. Returns false on total internal reflection.
+bool refractDirection(glm::vec3 d, glm::vec3 n, float eta, glm::vec3& out);
+
+}  // namespace kdtrace
