@@ -14,11 +14,17 @@ runs="${SANITIZERS:-asan tsan}"
 tsan_filter="${TSAN_FILTER:-Render|Thread|TraceJob|Interrupt}"
 # Embree's own threads (TBB) are not instrumented, so TSan reports their allocator's frees as races
 # in libembree3: the Embree accelerator's tests run in the release and asan suites only.
-tsan_exclude="${TSAN_EXCLUDE:-Embree}"
+# The corpus sweep (CliCorpus) matches "Render" but tests the loaders, one model at a time: it runs
+# in the release and asan suites.
+tsan_exclude="${TSAN_EXCLUDE:-Embree|CliCorpus}"
 # The Xvfb viewer test drives llvmpipe, not our code, and takes minutes under ASan; Open MPI's own
 # libraries leak at exit (LeakSanitizer reports them in libopen-pal), so the MPI farm test runs in
 # the release suite only.
-asan_exclude="${ASAN_EXCLUDE:-viewer_e2e|mpi_tile_farm}"
+# The oracle's per-mesh sweeps run the same code on different meshes and take 20-115 s each under
+# ASan (CGAL's exact arithmetic): the icosphere's sweep and the random-ray tests stay, the rest run
+# in the release suite.
+asan_heavy='Oracle\.(SliverFan|Bunny|TorusKnot|DisplacedSphere|HeightField|Teapot|Fandisk|Cow)HasNoLeaks'
+asan_exclude="${ASAN_EXCLUDE:-viewer_e2e|mpi_tile_farm|$asan_heavy|MatchesBruteForceOnTheTeamsMeshes}"
 status=0
 
 # A sanitizer report fails the test that triggered it; leaks are reported at exit.
