@@ -1,19 +1,25 @@
-// Speed against error of the anti-aliasing patterns, and thread scaling, for bench/report.sh.
+// Speed against error of the anti-aliasing patterns and of RenderSettings::minWeight, and thread
+// scaling, for bench/report.sh.
 //
 //   aa_study convergence SCENE OUT.csv [--width 128 --height 96 --ref-spp 1024 --max-spp 256
 //                                       --repeats 3 --threads 0 --thresholds 0.02,0.1,0.2
 //                                       --reference-image REF.png]
 //   aa_study threads SCENE OUT.csv [--spp 1 --repeats 3 --max-threads 0]
+//   aa_study minweight SCENE OUT.csv [--width 0 --height 0 --spp 4 --repeats 3 --threads 0
+//                                     --weights 0.001,0.01,0.03,0.1,0.3]
 //
 // convergence renders a reference (jittered, --ref-spp, its own seed), then every pattern at
 // 1, 2, 4, ... --max-spp with --repeats seeds: RMSE is the root of the mean squared error over the
 // seeds (pixels and channels alike), time the fastest repeat, both wall-clock and CPU (the
 // process's, all threads together: steadier than wall-clock when other jobs share the machine).
 // Adaptive also runs at each threshold of --thresholds. threads renders SCENE at its camera's size
-// on 1 ... --max-threads threads.
+// on 1 ... --max-threads threads. minweight renders SCENE with RenderSettings::minWeight 0 (exact)
+// and at each of --weights: time (fastest repeat), rays, and the error against the exact image, as
+// RMSE of the linear values and as the largest difference of an 8-bit sRGB channel (the PNG's).
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <ctime>
 #include <exception>
 #include <fstream>
@@ -50,7 +56,8 @@ struct Args {
 };
 
 Args parse(int argc, char** argv) {
-  if (argc < 4) throw InputError("aa_study", "usage: aa_study convergence|threads SCENE OUT.csv");
+  if (argc < 4)
+    throw InputError("aa_study", "usage: aa_study convergence|threads|minweight SCENE OUT.csv");
   Args a{argv[1], argv[2], argv[3], {}};
   for (int i = 4; i + 1 < argc; i += 2) a.options[argv[i]] = argv[i + 1];
   return a;
@@ -164,6 +171,49 @@ void threads(const Args& a, const Scene& scene, const SceneGeometry& geometry) {
   }
 }
 
+/// The largest difference of one 8-bit channel between the images as PNGs.
+int max8BitDifference(const Image& a, const Image& b) {
+  int worst = 0;
+  for (std::size_t i = 0; i < a.rgb.size(); ++i) {
+    const std::uint32_t pa = packRgba8(a.rgb[i]), pb = packRgba8(b.rgb[i]);
+    for (int shift = 0; shift < 24; shift += 8)
+      worst = std::max(worst, std::abs(int((pa >> shift) & 0xffu) - int((pb >> shift) & 0xffu)));
+  }
+  return worst;
+}
+
+void minWeight(const Args& a, const Scene& scene, const SceneGeometry& geometry) {
+  RenderSettings s;
+  s.width = int(a.number("--width", 0));
+  s.height = int(a.number("--height", 0));
+  s.spp = int(a.number("--spp", 4));
+  s.threads = int(a.number("--threads", 0));
+  const int repeats = int(a.number("--repeats", 3));
+  std::vector<float> weights = a.list("--weights", "0.001,0.01,0.03,0.1,0.3");
+  weights.insert(weights.begin(), 0.0f);
+  std::ofstream out(a.out);
+  out << "min_weight,seconds,rays,secondary_rays,rmse,max_8bit_difference\n";
+  Image exact;
+  for (const float w : weights) {
+    s.minWeight = w;
+    double best = 1e30;
+    RenderResult result;
+    for (int r = 0; r < repeats; ++r) {
+      result = render(scene, geometry, s);
+      best = std::min(best, result.seconds);
+    }
+    if (w == 0.0f) exact = result.image;
+    const double rmse = std::sqrt(squaredError(result.image, exact));
+    const int worst = max8BitDifference(result.image, exact);
+    const std::uint64_t secondary = result.rays.reflection + result.rays.refraction;
+    out << w << ',' << best << ',' << result.rays.total() << ',' << secondary << ',' << rmse << ','
+        << worst << '\n';
+    std::fprintf(stderr, "min weight %.4f: %.3f s, %llu rays, RMSE %.6f, max 8-bit difference %d\n",
+                 double(w), best, static_cast<unsigned long long>(result.rays.total()), rmse,
+                 worst);
+  }
+}
+
 }  // namespace
 }  // namespace kdtrace::study
 
@@ -176,6 +226,8 @@ int main(int argc, char** argv) {
       kdtrace::study::convergence(a, scene, geometry);
     else if (a.mode == "threads")
       kdtrace::study::threads(a, scene, geometry);
+    else if (a.mode == "minweight")
+      kdtrace::study::minWeight(a, scene, geometry);
     else
       throw kdtrace::InputError("aa_study", "unknown mode '" + a.mode + "'");
   } catch (const std::exception& e) {

@@ -4,7 +4,7 @@
 Usage: plot_report.py DATA_DIR DOCS_DIR  (the environment gives MACHINE, DATE, COMMAND, RUNTIME)
 
 DATA_DIR holds build.json and trace.json (kdtrace_bench, Google Benchmark JSON), convergence.csv and
-threads.csv (aa_study). Slopes are least-squares fits of log RMSE against log samples (or time).
+threads.csv (aa_study), whole_renders.csv and minweight.csv (bench/report_renders.py). Slopes are least-squares fits of log RMSE against log samples (or time).
 """
 import csv
 import json
@@ -17,6 +17,8 @@ import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
+
+from report_renders import min_weight_section, whole_renders_section  # noqa: E402
 
 DATA, DOCS = sys.argv[1], sys.argv[2]
 MACHINE = os.environ.get("MACHINE", "unknown")
@@ -374,6 +376,7 @@ def main():
              "are the fastest of several runs and still carry some noise." + load +
              " Regenerate with `bench/report.sh`.\n",
              "## Sampling: speed against error\n", convergence_section(default_threshold),
+             "## Whole renders\n", whole_renders_section(DATA, STAMP), min_weight_section(DATA, STAMP),
              "## Thread scaling\n", threads_section(),
              "## Acceleration structure\n", build_section(), trace_section(),
              "## Ray/triangle tests\n", exactness_section()]

@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # One command for docs/performance.md and docs/images/perf-*.png: builds kdtrace_bench and
 # aa_study (Release), runs the kd-tree build and traversal benchmarks (against Embree when it is
-# installed), the anti-aliasing convergence study on scenes/edges.json and the thread scaling of the
-# default scene, then plots with bench/plot_report.py (python3-matplotlib).
+# installed), whole renders of the project's scenes (bench/whole_renders.sh) and the minimum path
+# weight's speed against error, the anti-aliasing convergence study on scenes/edges.json and the
+# thread scaling of the default scene, then plots with bench/plot_report.py (python3-matplotlib).
 #
 #   bench/report.sh                 # build in build/report
 #   BUILD_DIR=build/mine bench/report.sh
@@ -16,7 +17,7 @@ data="$build/report-data"
 jobs="${JOBS:-$(nproc)}"
 
 cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release >/dev/null
-cmake --build "$build" -j "$jobs" --target kdtrace_bench aa_study >/dev/null
+cmake --build "$build" -j "$jobs" --target kdtrace kdtrace_bench aa_study >/dev/null
 mkdir -p "$data" "$root/docs/images"
 bin="$build/bin"
 
@@ -37,6 +38,18 @@ echo "report: anti-aliasing convergence on scenes/edges.json" >&2
 "$bin/aa_study" convergence "$root/scenes/edges.json" "$data/convergence.csv" \
   --ref-spp "$ref_spp" --max-spp "$max_spp" --repeats "$repeats" \
   --reference-image "$root/docs/images/perf-edges-reference.png"
+echo "report: whole renders (bench/whole_renders.sh)" >&2
+REPEATS="$repeats" "$root/bench/whole_renders.sh" "$bin/kdtrace" "$data/whole_renders.csv"
+# The minimum path weight matters where mirrors and glass meet: the benchmark scene when the team's
+# bunny is there, else the default scene.
+mw_scene=default.json
+[ -f "$root/../shared/assets/meshes/stanford-bunny.obj" ] && mw_scene=bench-bunny.json
+mw_size=(--width 512 --height 512)
+[ -n "${QUICK:-}" ] && mw_size=(--width 128 --height 128)
+echo "report: minimum path weight on scenes/$mw_scene" >&2
+echo "scenes/$mw_scene, ${mw_size[*]}, 4 jittered spp" >"$data/minweight.scene"
+"$bin/aa_study" minweight "$root/scenes/$mw_scene" "$data/minweight.csv" "${mw_size[@]}" \
+  --spp 4 --repeats "$repeats"
 echo "report: thread scaling on scenes/default.json" >&2
 "$bin/aa_study" threads "$root/scenes/default.json" "$data/threads.csv" --repeats "$repeats"
 
