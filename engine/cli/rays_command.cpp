@@ -90,7 +90,8 @@ int runRays(const RaysArgs& args) {
   load.keepDegenerate = true;  // ids must be the file's triangle order
   const Scene scene = loadScene(args.mesh, load);
   printLoadWarnings(scene);
-  const SceneGeometry geometry(scene, args.accel.options(threads));
+  // The ray file's origins are world coordinates.
+  const SceneGeometry geometry(scene, args.accel.options(threads), Coordinates::World);
   const Accelerator& accel = geometry.accelerator();
 
   std::vector<kdt::RayQuery> queries(rays.size());

@@ -46,14 +46,14 @@ BlockerResult shadowThroughOccluder(const BlockerCase& c, double k) {
   const int material = test::addMaterial(scene, test::blackMaterial());
   const double m = c.magnitude, y = c.atHeight ? m : 0.0;
   addSquare(scene, m, y, m, m * 1e-3, material);  // triangle 0: the receiver
-  const SceneGeometry receiverOnly(scene, test::bruteForce());
+  const SceneGeometry receiverOnly(scene, test::bruteForce(), Coordinates::World);
   const SurfaceHit hit = receiverOnly.surface(kdt::Hit{1.0f, 0.3f, 0.4f, 0});
   const double h = k * double(ulpOf(c.magnitude));
   const double yOccluder = double(float(double(hit.position.y) + h));
   const double height = yOccluder - double(hit.position.y);
   addSquare(scene, hit.position.x, yOccluder, hit.position.z, std::max(4.0 * h, m * 1e-4),
             material);
-  const SceneGeometry geometry(scene, test::bruteForce());
+  const SceneGeometry geometry(scene, test::bruteForce(), Coordinates::World);
   const glm::vec3 light =
       hit.position + glm::vec3(0.3f, 1.0f, 0.2f) * float(16.0 * std::max(h, 1e-30));
   const glm::vec3 org = offsetRayOrigin(hit, light - hit.position);
@@ -98,7 +98,7 @@ TEST(RayOffset, PointLightLyingOnASurfaceIsNotShadowedByIt) {
     const int material = test::addMaterial(scene, test::blackMaterial());
     addSquare(scene, m, 0.0, m, height * 100.0, material);         // floor, triangles 0 and 1
     addSquare(scene, m, m + height, m, height * 200.0, material);  // ceiling
-    const SceneGeometry geometry(scene, test::bruteForce());
+    const SceneGeometry geometry(scene, test::bruteForce(), Coordinates::World);
     const glm::vec3 light(m, float(m + height), m);
     int unblocked = 0, rays = 0;
     for (const float u : {0.01f, 0.2f, 0.45f, 0.7f, 0.98f})
@@ -125,7 +125,7 @@ TEST(RayOffset, PointLightLyingOnASurfaceIsNotShadowedByIt) {
           const double gap =
               std::fabs(s.dir.y) * (1.0 - s.tMax + 2.0 * tError) + 4.0 * ulpOf(m + float(height));
           addSquare(withBlocker, m, double(light.y) - gap, m, height * 200.0, material);
-          const SceneGeometry blockerGeometry(withBlocker, test::bruteForce());
+          const SceneGeometry blockerGeometry(withBlocker, test::bruteForce(), Coordinates::World);
           EXPECT_TRUE(shadowSegmentBlocked(blockerGeometry, org, s, geometry.triangle(hit.prim)))
               << "magnitude " << m << ", blocker " << gap << " below the light";
         }

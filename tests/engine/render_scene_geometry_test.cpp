@@ -67,6 +67,28 @@ TEST(SceneGeometry, ClosestHitComesThroughTheAccelerator) {
   expectVec(s.shadingNormal, {0.0f, 1.0f, 0.0f}, "flat mesh uses the geometric normal");
 }
 
+// The local origin (docs/exactness.md, "Scene-local coordinates"): none for a scene around the
+// world origin, so its floats are untouched; far away, a point with few significant bits within
+// the scene's extent of its centre, the same for every translation by a multiple of its grid.
+TEST(SceneGeometry, LocalOriginIsZeroNearTheOriginAndOnAPowerOfTwoGridFarAway) {
+  Scene scene = twoMeshes();  // x, y in [-0.5, 2], z in [0, 5]: extent 5, grid 8
+  EXPECT_EQ(sceneOrigin(scene), glm::vec3(0.0f));
+  const glm::vec3 t(1e5f, -3e4f, 7.0f);
+  for (Mesh& mesh : scene.meshes)
+    for (glm::vec3& p : mesh.positions) p += t;
+  const glm::vec3 o = sceneOrigin(scene);
+  // z: the centre 9.5 is beyond the extent 5 from 0, and 8 is the nearest multiple of the grid.
+  EXPECT_EQ(o, glm::vec3(1e5f, -3e4f, 8.0f)) << o.x << " " << o.y << " " << o.z;
+  const SceneGeometry geometry(scene);
+  EXPECT_EQ(geometry.origin(), o);
+  // The accelerator's triangles are the local ones: the far scene's second mesh is the original
+  // one moved by (0, 0, 7 - 8), exactly.
+  const kdt::Triangle tri = geometry.triangle(2);
+  EXPECT_EQ(tri.v0.x, 0.0f);
+  EXPECT_EQ(tri.v0.z, 4.0f);
+  EXPECT_EQ(SceneGeometry(scene, {}, Coordinates::World).origin(), glm::vec3(0.0f));
+}
+
 TEST(SceneGeometry, InconsistentScenesAreRefused) {
   Scene scene = twoMeshes();
   scene.meshes[1].material = 7;

@@ -81,7 +81,9 @@ TEST_P(CubeSky, RayLeavingTheSceneSeesItsFaceTexel) {
     for (int col = 0; col < 2; ++col) {
       const glm::vec3 d = glm::normalize(texelDirection(face, col, row));
       RayCounts counts;
-      const glm::vec3 c = integrator.trace({{0, 0, 0}, {d.x, d.y, d.z}}, 0, counts);
+      // From the world origin, in the geometry's scene-local coordinates.
+      const glm::vec3 o = geometry.toLocal(glm::vec3(0.0f));
+      const glm::vec3 c = integrator.trace({{o.x, o.y, o.z}, {d.x, d.y, d.z}}, 0, counts);
       const glm::vec3 want = expected.texels[std::size_t(row * 2 + col)];
       for (int k = 0; k < 3; ++k)
         EXPECT_NEAR(c[k], want[k], 1e-5f)

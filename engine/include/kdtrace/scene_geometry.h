@@ -28,14 +28,35 @@ struct SurfaceHit {
   std::uint32_t prim = 0;      ///< global triangle id (SceneGeometry::triangle)
 };
 
-/// Every mesh's triangles in mesh order: the list (and so the triangle ids) SceneGeometry builds
-/// its accelerator on. With LoadOptions::keepDegenerate, a triangle-only OBJ's i-th face is id i.
-std::vector<kdt::Triangle> sceneTriangles(const Scene& scene);
+/// Every mesh's triangles in mesh order, each vertex minus `origin`: the list (and so the triangle
+/// ids) SceneGeometry builds its accelerator on. With LoadOptions::keepDegenerate, a triangle-only
+/// OBJ's i-th face is id i.
+std::vector<kdt::Triangle> sceneTriangles(const Scene& scene, glm::vec3 origin = glm::vec3(0.0f));
+
+/// Where the geometry's coordinates are measured from. SceneLocal: from an origin near the scene's
+/// centre (sceneOrigin), so that a scene far from the world origin is traced with the precision it
+/// has at the origin (docs/exactness.md, "Scene-local coordinates"). World: as given, for callers
+/// whose rays are in world coordinates (`kdtrace rays`, tests of the offsets at large magnitudes).
+enum class Coordinates { SceneLocal, World };
+
+/// The origin SceneGeometry measures from: per axis 0 where the scene's bounds centre is within the
+/// scene's extent of 0 (nothing to gain), else the centre rounded to a multiple of the smallest
+/// power of two at least the extent, so that the origin has few significant bits and a scene
+/// translated by a multiple of that power gets exactly the same local coordinates.
+glm::vec3 sceneOrigin(const Scene& scene);
 
 class SceneGeometry {
  public:
   /// Keeps a reference to `scene`, which must outlive this object and not change its meshes.
-  SceneGeometry(const Scene& scene, const AcceleratorOptions& options = {});
+  SceneGeometry(const Scene& scene, const AcceleratorOptions& options = {},
+                Coordinates coordinates = Coordinates::SceneLocal);
+
+  /// What positions of this geometry (the accelerator's triangles, SurfaceHit::position, rays) are
+  /// measured from, in world coordinates; toLocal takes a world point there.
+  glm::vec3 origin() const { return origin_; }
+  glm::vec3 toLocal(glm::vec3 world) const { return world - origin_; }
+  /// The camera with its points in local coordinates.
+  Camera toLocal(Camera camera) const;
 
   const Accelerator& accelerator() const { return *accelerator_; }
   std::size_t triangleCount() const { return meshOfPrim_.size(); }
@@ -44,7 +65,10 @@ class SceneGeometry {
   kdt::Triangle triangle(std::uint32_t prim) const;
 
  private:
+  glm::vec3 local(glm::vec3 world) const { return world - origin_; }
+
   const Scene& scene_;
+  glm::vec3 origin_{0.0f};
   std::vector<std::uint32_t> meshOfPrim_;  ///< global triangle id -> mesh index
   std::vector<std::uint32_t> firstPrim_;   ///< mesh index -> its first global triangle id
   std::unique_ptr<Accelerator> accelerator_;

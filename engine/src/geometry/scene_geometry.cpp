@@ -1,6 +1,8 @@
 #include "kdtrace/scene_geometry.h"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 
 #include "kdtrace/error.h"
@@ -49,31 +51,60 @@ glm::vec3 unitOr(glm::vec3 v, glm::vec3 fallback) {
 
 }  // namespace
 
-std::vector<kdt::Triangle> sceneTriangles(const Scene& scene) {
+glm::vec3 sceneOrigin(const Scene& scene) {
+  glm::vec3 lo(std::numeric_limits<float>::infinity()), hi(-lo);
+  for (const Mesh& mesh : scene.meshes)
+    for (const glm::vec3& p : mesh.positions)
+      if (std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z)) {
+        lo = glm::min(lo, p);
+        hi = glm::max(hi, p);
+      }
+  if (!(lo.x <= hi.x)) return glm::vec3(0.0f);  // no finite vertex
+  // In double: the centre and extent of bounds near the float range must not overflow.
+  const glm::dvec3 centre = 0.5 * (glm::dvec3(lo) + glm::dvec3(hi));
+  const glm::dvec3 size = glm::dvec3(hi) - glm::dvec3(lo);
+  const double extent = std::max({size.x, size.y, size.z, 1e-30});
+  const double grid = std::exp2(std::ceil(std::log2(extent)));
+  glm::vec3 origin(0.0f);
+  for (int i = 0; i < 3; ++i)
+    if (std::fabs(centre[i]) > extent) origin[i] = float(std::round(centre[i] / grid) * grid);
+  return origin;
+}
+
+std::vector<kdt::Triangle> sceneTriangles(const Scene& scene, glm::vec3 origin) {
   std::vector<kdt::Triangle> triangles;
   triangles.reserve(scene.triangleCount());
   for (const Mesh& mesh : scene.meshes)
     for (const glm::uvec3& t : mesh.triangles)
-      triangles.push_back(
-          {toKdt(mesh.positions[t.x]), toKdt(mesh.positions[t.y]), toKdt(mesh.positions[t.z])});
+      triangles.push_back({toKdt(mesh.positions[t.x] - origin), toKdt(mesh.positions[t.y] - origin),
+                           toKdt(mesh.positions[t.z] - origin)});
   return triangles;
 }
 
-SceneGeometry::SceneGeometry(const Scene& scene, const AcceleratorOptions& options)
+SceneGeometry::SceneGeometry(const Scene& scene, const AcceleratorOptions& options,
+                             Coordinates coordinates)
     : scene_(scene) {
   validate(scene);
+  if (coordinates == Coordinates::SceneLocal) origin_ = sceneOrigin(scene);
   meshOfPrim_.reserve(scene.triangleCount());
   for (std::uint32_t m = 0; m < scene.meshes.size(); ++m) {
     firstPrim_.push_back(std::uint32_t(meshOfPrim_.size()));
     meshOfPrim_.insert(meshOfPrim_.end(), scene.meshes[m].triangles.size(), m);
   }
-  accelerator_ = makeAccelerator(sceneTriangles(scene), options);
+  accelerator_ = makeAccelerator(sceneTriangles(scene, origin_), options);
+}
+
+Camera SceneGeometry::toLocal(Camera camera) const {
+  camera.position = local(camera.position);
+  camera.lookAt = local(camera.lookAt);
+  return camera;
 }
 
 kdt::Triangle SceneGeometry::triangle(std::uint32_t prim) const {
   const Mesh& mesh = scene_.meshes[meshOfPrim_.at(prim)];
   const glm::uvec3 t = mesh.triangles[prim - firstPrim_[meshOfPrim_[prim]]];
-  return {toKdt(mesh.positions[t.x]), toKdt(mesh.positions[t.y]), toKdt(mesh.positions[t.z])};
+  return {toKdt(local(mesh.positions[t.x])), toKdt(local(mesh.positions[t.y])),
+          toKdt(local(mesh.positions[t.z]))};
 }
 
 SurfaceHit SceneGeometry::surface(const kdt::Hit& hit) const {
@@ -84,8 +115,8 @@ SurfaceHit SceneGeometry::surface(const kdt::Hit& hit) const {
   const Mesh& mesh = scene_.meshes[s.mesh];
   s.material = &scene_.materials[std::size_t(mesh.material)];
   const glm::uvec3 idx = mesh.triangles[s.triangle];
-  const glm::vec3 p0 = mesh.positions[idx.x], p1 = mesh.positions[idx.y],
-                  p2 = mesh.positions[idx.z];
+  const glm::vec3 p0 = local(mesh.positions[idx.x]), p1 = local(mesh.positions[idx.y]),
+                  p2 = local(mesh.positions[idx.z]);
   const float w = 1.0f - hit.u - hit.v;
 
   s.position = w * p0 + hit.u * p1 + hit.v * p2;

@@ -61,7 +61,7 @@ struct ProgressiveRender::Impl {
         settings(rs),
         width(w),
         height(h),
-        frame(makeCameraFrame(s.camera, w, h)),
+        frame(makeCameraFrame(g.toLocal(s.camera), w, h)),
         integrator(s, g, rs.maxDepth, {rs.skipZeroContribution, rs.minWeight}),
         region(rs.crop.empty() ? TileRect{0, 0, w, h} : rs.crop),
         grid(makeTileGrid(w, h, rs.tileSize)) {}

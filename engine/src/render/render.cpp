@@ -74,7 +74,8 @@ RenderResult render(const Scene& scene, const SceneGeometry& geometry,
   const int height = settings.height != 0 ? settings.height : scene.camera.height;
   validate(settings, width, height);
   validateCrop(settings.crop, width, height);
-  const CameraFrame frame = makeCameraFrame(scene.camera, width, height);
+  // Rays in the geometry's scene-local coordinates (SceneGeometry::origin).
+  const CameraFrame frame = makeCameraFrame(geometry.toLocal(scene.camera), width, height);
 
   RenderResult result;
   // With a target, pixels land there as tiles finish, so tileDone may read them (the viewer).

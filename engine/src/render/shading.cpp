@@ -68,8 +68,10 @@ bool lightTerm(const SceneGeometry& geometry, const HitShading& s, const Light& 
   const glm::vec3 toViewer = -s.dir;
   glm::vec3 toLight;
   glm::vec3 intensity = light.intensity;
+  // Positions are the geometry's (scene-local, SceneGeometry::origin), the light's too.
+  const glm::vec3 lightPosition = geometry.toLocal(light.position);
   if (light.type == Light::Type::Point) {
-    toLight = light.position - hit.position;
+    toLight = lightPosition - hit.position;
     const float d2 = glm::dot(toLight, toLight);
     if (!(d2 > 0.0f)) return false;
     if (light.inverseSquare) intensity /= d2;
@@ -104,7 +106,7 @@ bool lightTerm(const SceneGeometry& geometry, const HitShading& s, const Light& 
   }
   // From the offset origin to the light, stopping short of it by its error bound and by the
   // closest hit's own t error, hence a closest-hit query (render/ray_offset.h).
-  const ShadowSegment seg = shadowSegmentTo(org, light.position);
+  const ShadowSegment seg = shadowSegmentTo(org, lightPosition);
   query.ray = {toKdt(org), toKdt(seg.dir)};
   query.tMin = spawnedRayTMin(query.ray, geometry.triangle(hit.prim));
   query.tMax = 1.0f;

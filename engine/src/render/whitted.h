@@ -27,10 +27,10 @@ class WhittedIntegrator {
   WhittedIntegrator(const Scene& scene, const SceneGeometry& geometry, int maxDepth,
                     RaySkipping skipping = {});
 
-  /// Radiance along `ray` (unit direction), which is at recursion depth `depth` (0: primary) and
-  /// reaches its pixel with `weight`. Counts the shadow, reflection and refraction rays it spawns
-  /// and those it skips; the caller counts `ray` itself. Hits before `tMin` are not counted (a
-  /// spawned ray's start, render/ray_offset.h).
+  /// Radiance along `ray` (unit direction, in the geometry's coordinates: SceneGeometry::toLocal),
+  /// which is at recursion depth `depth` (0: primary) and reaches its pixel with `weight`. Counts
+  /// the shadow, reflection and refraction rays it spawns and those it skips; the caller counts
+  /// `ray` itself. Hits before `tMin` are not counted (a spawned ray's start, render/ray_offset.h).
   glm::vec3 trace(const kdt::Ray& ray, int depth, RayCounts& counts, const PathWeight& weight = {},
                   float tMin = 0.0f) const;
 
