@@ -15,6 +15,7 @@
 
 #include "gl/viewer_app.h"
 #include "kdtrace/error.h"
+#include "kdtrace/render_hints.h"
 #include "kdtrace/scene_geometry.h"
 #include "kdtrace/scene_loader.h"
 #include "kdtrace/setting_names.h"
@@ -25,6 +26,7 @@ struct Args {
   std::string scene;
   int width = 0, height = 0;
   kdtrace::ui::ViewerOptions viewer;
+  kdtrace::GivenSettings given;  ///< what the scene's render hints must not override
 };
 
 void addOptions(CLI::App& app, Args& a) {
@@ -61,9 +63,10 @@ void glfwError(int code, const char* message) {
   std::fprintf(stderr, "kdtrace-view: GLFW error %d: %s\n", code, message);
 }
 
-int runViewer(const Args& args) {
+int runViewer(Args args) {
   kdtrace::Scene scene = kdtrace::loadScene(args.scene.empty() ? kdtrace::defaultScenePath()
                                                                : std::filesystem::path(args.scene));
+  kdtrace::applyRenderHints(scene.render, args.given, args.viewer.settings);
   const kdtrace::SceneGeometry geometry(scene);
   const int width = args.width > 0 ? args.width : scene.camera.width;
   const int height = args.height > 0 ? args.height : scene.camera.height;
@@ -111,6 +114,8 @@ int main(int argc, char** argv) {
   addOptions(app, args);
   try {
     app.parse(argc, argv);
+    args.given = {app.count("--spp") > 0, app.count("--aa") > 0, app.count("--aa-threshold") > 0,
+                  app.count("--depth") > 0};
     return runViewer(args);
   } catch (const CLI::ParseError& e) {
     const int code = app.exit(e);

@@ -32,6 +32,7 @@ struct RenderArgs {
   double timeLimit = 0.0;
   bool timeLimited = false;  ///< --time-limit given
   bool sppGiven = false;     ///< --spp given (with --time-limit, unset means "until the limit")
+  GivenSettings given;       ///< what the scene's render hints must not override
 };
 
 void checkOutputPath(const std::filesystem::path& out) {
@@ -135,7 +136,6 @@ int runRender(const RenderArgs& args) {
     throw InputError(out.string(), "a --tile/--crop part is written as .exr (float, exact)");
   RenderSettings settings = args.settings;
   settings.aovs = settings.aovs && exr;
-  if (args.timeLimited && !args.sppGiven) settings.spp = kMaxSamplesPerPixel;
   if (settings.width > 0 && settings.height > 0) {
     checkImageMemory(settings.width, settings.height, settings.aovs, exr);
     // A bad --tile/--crop fails before the scene loads when the size is known already.
@@ -145,6 +145,9 @@ int runRender(const RenderArgs& args) {
       args.scene.empty() ? defaultScenePath() : std::filesystem::path(args.scene);
   const Scene scene = loadScene(scenePath);
   printLoadWarnings(scene);
+  applyRenderHints(scene.render, args.given, settings);
+  // With a time limit and no --spp the passes go on until the limit, whatever the scene suggests.
+  if (args.timeLimited && !args.sppGiven) settings.spp = kMaxSamplesPerPixel;
   const int width = settings.width > 0 ? settings.width : scene.camera.width;
   const int height = settings.height > 0 ? settings.height : scene.camera.height;
   checkImageMemory(width, height, settings.aovs, exr);
@@ -200,6 +203,7 @@ void addRenderCommand(CLI::App& app) {
   cmd->callback([args, cmd, timeLimit] {
     args->timeLimited = timeLimit->count() > 0;
     args->sppGiven = cmd->get_option("--spp")->count() > 0;
+    args->given = givenSettings(*cmd);
     // main() knows only exit codes 0, 1 and 2; an interrupted render ends here with 130.
     if (const int code = runRender(*args); code != 0) std::exit(code);
   });

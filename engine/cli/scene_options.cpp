@@ -41,6 +41,11 @@ void addRenderSettingsOptions(CLI::App& cmd, RenderSettings& s) {
       ->capture_default_str();
 }
 
+GivenSettings givenSettings(const CLI::App& cmd) {
+  return {cmd.count("--spp") > 0, cmd.count("--aa") > 0, cmd.count("--aa-threshold") > 0,
+          cmd.count("--depth") > 0};
+}
+
 void addAcceleratorOptions(CLI::App& cmd, AcceleratorChoice& c) {
   const std::map<std::string, AcceleratorKind> kinds{{"kdtree", AcceleratorKind::KdTree},
                                                      {"brute", AcceleratorKind::BruteForce},

@@ -5,6 +5,7 @@
 
 #include "kdtrace/accelerator.h"
 #include "kdtrace/render.h"
+#include "kdtrace/render_hints.h"
 
 namespace kdtrace::cli {
 
@@ -23,6 +24,8 @@ struct AcceleratorChoice {
 
 /// --spp, --aa, --depth, --threads, --width, --height, --seed.
 void addRenderSettingsOptions(CLI::App& cmd, RenderSettings& settings);
+/// Which of the settings a scene may hint at `cmd`'s command line set (after parsing).
+GivenSettings givenSettings(const CLI::App& cmd);
 /// --accel, --triangle-test.
 void addAcceleratorOptions(CLI::App& cmd, AcceleratorChoice& choice);
 

@@ -27,6 +27,29 @@ TEST(CliRender, DefaultSceneRendersWithoutArguments) {
   EXPECT_NE(r.output.find("Mrays/s"), std::string::npos) << r.output;
 }
 
+/// The "primary" count of the summary's rays line, or -1.
+long long primaryRays(const std::string& output) {
+  const std::size_t at = output.find("rays:");
+  return at == std::string::npos ? -1 : std::stoll(output.substr(at + 5));
+}
+
+// docs/scene-format.md, "render": the scene's hints apply where the command line is silent.
+TEST(CliRender, SceneRenderHintsApplyUnlessTheCommandLineSetsThem) {
+  TempDir dir("hints");
+  const auto scene = dir.write(
+      "hinted.json",
+      R"({"camera": {"position": [0, 0, 3], "look_at": [0, 0, 0], "fov_y": 40, "width": 16,
+          "height": 8}, "render": {"spp": 3, "aa": "grid"},
+          "objects": [{"shape": "sphere", "radius": 1}]})");
+  const auto out = dir.path() / "hinted.png";
+  const CliResult hinted = runCli("render " + scene.string() + " -o " + out.string());
+  ASSERT_EQ(hinted.exitCode, 0) << hinted.output;
+  EXPECT_EQ(primaryRays(hinted.output), 16 * 8 * 3) << hinted.output;
+  const CliResult given = runCli("render " + scene.string() + " --spp 2 -o " + out.string());
+  ASSERT_EQ(given.exitCode, 0) << given.output;
+  EXPECT_EQ(primaryRays(given.output), 16 * 8 * 2) << given.output;
+}
+
 TEST(CliRender, ExrWithAovsIsWritten) {
   TempDir dir("exr");
   const auto out = dir.path() / "default.exr";

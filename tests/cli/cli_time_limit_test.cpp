@@ -51,7 +51,8 @@ TEST(CliTimeLimit, WithoutSppItStopsAtTheLimitAndSaysHowManySamples) {
   const CliResult r = runCli("render --width 24 --height 16 --time-limit 0.5 -o " + out.string());
   ASSERT_EQ(r.exitCode, 0) << r.output;
   EXPECT_TRUE(std::filesystem::exists(out));
-  EXPECT_NE(r.output.find("per pixel of 65536"), std::string::npos) << r.output;
+  // "N per pixel of 65536" (" at most" between them with the default scene's adaptive sampling)
+  EXPECT_NE(r.output.find(" of 65536, in "), std::string::npos) << r.output;
 }
 
 }  // namespace

@@ -219,6 +219,21 @@ INSTANTIATE_TEST_SUITE_P(
                  "{" CAM ", " OBJ
                  R"(, "lights": [{"type": "point", "position": [0,0,0], "intensity": -1}]})",
                  {"lights[0].intensity"}},
+        BadScene{"renderSppZero",
+                 "{" CAM ", " OBJ R"(, "render": {"spp": 0}})",
+                 {"render.spp", "[1, 65536]"}},
+        BadScene{"renderUnknownPattern",
+                 "{" CAM ", " OBJ R"(, "render": {"aa": "supersample"}})",
+                 {"render.aa", "supersample"}},
+        BadScene{"renderDepthTooDeep",
+                 "{" CAM ", " OBJ R"(, "render": {"max_depth": 65}})",
+                 {"render.max_depth", "[0, 64]"}},
+        BadScene{"renderThresholdNegative",
+                 "{" CAM ", " OBJ R"(, "render": {"aa_threshold": -0.5}})",
+                 {"render.aa_threshold", "[0, 1]"}},
+        BadScene{"renderUnknownKey",
+                 "{" CAM ", " OBJ R"(, "render": {"samples": 4}})",
+                 {"render", "unknown key \"samples\""}},
         BadScene{
             "upParallel",
             R"({"camera": {"position": [0,5,0], "look_at": [0,0,0], "up": [0,1,0], "fov_y": 45}, )" OBJ
@@ -227,6 +242,20 @@ INSTANTIATE_TEST_SUITE_P(
     [](const ::testing::TestParamInfo<BadScene>& info) { return std::string(info.param.name); });
 #undef CAM
 #undef OBJ
+
+TEST(LoaderJson, RenderHintsAreReadAsWrittenAndAbsentOnesStayUnset) {
+  ScratchDir dir;
+  const Scene hinted = loadScene(
+      dir.write("hinted.json", R"({"render": {"spp": 16, "aa": "adaptive", "aa_threshold": 0.1,
+                         "max_depth": 3}, "objects": [{"shape": "sphere"}]})"));
+  EXPECT_EQ(hinted.render.spp, 16);
+  EXPECT_EQ(hinted.render.aa, "adaptive");
+  EXPECT_EQ(hinted.render.aaThreshold, 0.1f);
+  EXPECT_EQ(hinted.render.maxDepth, 3);
+  const Scene plain = loadScene(dir.write("plain.json", R"({"objects": [{"shape": "sphere"}]})"));
+  EXPECT_FALSE(plain.render.spp || plain.render.aa || plain.render.aaThreshold ||
+               plain.render.maxDepth);
+}
 
 TEST(LoaderJson, SceneWithoutCameraIsFramed) {
   ScratchDir dir;

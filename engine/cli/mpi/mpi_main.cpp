@@ -31,6 +31,7 @@ struct MpiRenderArgs {
   std::string output = "kdtrace.png";
   RenderSettings settings;
   cli::AcceleratorChoice accel;
+  GivenSettings given;  ///< what the scene's render hints must not override
 };
 
 /// What a rank loaded; empty when it failed (and said why on stderr).
@@ -112,6 +113,7 @@ int runRender(const MpiRenderArgs& args) {
     return 2;
   }
   RenderSettings settings = rankArgs.settings;
+  applyRenderHints(loaded.scene.render, args.given, settings);
   if (settings.width == 0) settings.width = loaded.scene.camera.width;
   if (settings.height == 0) settings.height = loaded.scene.camera.height;
   const cli::FarmResult result =
@@ -134,6 +136,7 @@ int parseAndRun(int argc, char** argv) {
   cli::addAcceleratorOptions(*cmd, args->accel);
   try {
     app.parse(argc, argv);
+    args->given = cli::givenSettings(*cmd);
   } catch (const CLI::ParseError& e) {
     // Every rank parses the same arguments; only rank 0 reports.
     int rank = 0;

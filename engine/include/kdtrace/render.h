@@ -31,6 +31,9 @@ struct TileRect {
   bool empty() const { return x1 <= x0 || y1 <= y0; }
 };
 
+/// The deepest reflection/refraction recursion render() accepts.
+inline constexpr int kMaxRecursionDepth = 64;
+
 struct RenderSettings {
   int width = 0;   ///< 0: the camera's
   int height = 0;  ///< 0: the camera's

@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -88,6 +89,15 @@ struct LoadStats {
   std::vector<std::string> warnings;
 };
 
+/// Render settings a scene file suggests (its "render" object, docs/scene-format.md), which the
+/// programs use where their command line leaves a setting unset (kdtrace/render_hints.h).
+struct RenderHints {
+  std::optional<int> spp;
+  std::optional<std::string> aa;  ///< a name of aaPatternNames() (kdtrace/setting_names.h)
+  std::optional<float> aaThreshold;
+  std::optional<int> maxDepth;
+};
+
 struct Scene {
   std::filesystem::path source;  ///< the file the scene came from (empty when built in code)
   Camera camera;
@@ -98,6 +108,7 @@ struct Scene {
   std::vector<Material> materials{Material{}};
   std::vector<Texture> textures;
   std::vector<Mesh> meshes;
+  RenderHints render;
   LoadStats loadStats;
 
   std::size_t triangleCount() const {

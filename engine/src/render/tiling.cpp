@@ -10,7 +10,6 @@ namespace {
 
 constexpr int kMaxSide = 65536;
 constexpr long long kMaxPixels = 1ll << 28;
-constexpr int kMaxDepth = 64;
 
 }  // namespace
 
@@ -26,7 +25,7 @@ void validate(const RenderSettings& s, int width, int height) {
     throw InputError("--spp", "must be in [1, 65536], got " + std::to_string(s.spp));
   if (!(s.aaThreshold >= 0.0f && s.aaThreshold <= 1.0f))
     throw InputError("--aa-threshold", "must be in [0, 1], got " + std::to_string(s.aaThreshold));
-  if (s.maxDepth < 0 || s.maxDepth > kMaxDepth)
+  if (s.maxDepth < 0 || s.maxDepth > kMaxRecursionDepth)
     throw InputError("--depth", "must be in [0, 64], got " + std::to_string(s.maxDepth));
   if (s.threads < 0 || s.threads > 4096)
     throw InputError("--threads", "must be in [0, 4096], got " + std::to_string(s.threads));

@@ -300,7 +300,7 @@ Scene loadJsonScene(const fs::path& file, const LoadOptions& options) {
   const json root = parseFile(file);
   const Reader r(file.string());
   r.keys(root, "scene",
-         {"camera", "ambient", "background", "sky", "lights", "materials", "objects"});
+         {"camera", "ambient", "background", "sky", "lights", "materials", "objects", "render"});
   const fs::path folder = file.parent_path();
   Scene scene;
   scene.source = file;
@@ -308,6 +308,8 @@ Scene loadJsonScene(const fs::path& file, const LoadOptions& options) {
   if (const json* a = find(root, "ambient")) scene.ambient = r.colour(*a, "ambient");
   if (const json* b = find(root, "background")) scene.background = r.colour(*b, "background");
   if (const json* sky = find(root, "sky")) scene.sky = jsonscene::readSky(r, *sky, folder);
+  if (const json* hints = find(root, "render"))
+    scene.render = jsonscene::readRenderHints(r, *hints);
   if (const json* lights = find(root, "lights")) {
     if (!lights->is_array()) r.fail("lights", "expected an array");
     for (std::size_t i = 0; i < lights->size(); ++i)
