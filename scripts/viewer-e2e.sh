@@ -172,10 +172,36 @@ xdotool mouseup 1
 sleep 0.05
 key r
 wait_file "$work/traced.png"
-key y
+# The compare modes against the converged live image (docs/viewer.md, "Comparing"): c shows the
+# OpenGL view left of the middle and the live image right of it, c again |OpenGL - live| times the
+# panel's gain (8), c once more neither.
+key c
 sleep 0.3
 dump 1
+key c
+sleep 0.3
+dump 2
+key c
+key y
+sleep 0.3
+dump 3
 quit_viewer
+q=$((W / 4))
+crop() { convert "$1" -crop "${q}x${H}+$2+0" +repage "$3"; }
+crop "$work/view-1.png" 0 "$work/split-left.png"
+crop "$work/view-0.png" 0 "$work/gl-left.png"
+crop "$work/view-1.png" $((W - q)) "$work/split-right.png"
+crop "$work/traced.png" $((W - q)) "$work/live-right.png"
+p=$(psnr "$work/split-left.png" "$work/gl-left.png")
+r=$(psnr "$work/split-right.png" "$work/live-right.png")
+note "live split: PSNR of its left quarter to the OpenGL view $p dB, of its right quarter to the live image $r dB"
+at_least "$p" 40 || fail "the split view's left half is not the OpenGL view"
+at_least "$r" 40 || fail "the split view's right half is not the converged live image"
+convert "$work/view-0.png" "$work/traced.png" -compose difference -composite \
+  -evaluate multiply 8 "$work/difference-expected.png"
+p=$(psnr "$work/view-2.png" "$work/difference-expected.png")
+note "live difference: PSNR to |OpenGL - live| x 8 = $p dB"
+at_least "$p" 40 || fail "the difference view is not |OpenGL - live image| x gain"
 "$cli" render "$scene" --width $W --height $H --threads 2 --spp 4 -o "$work/cli-spp4.png" \
   >/dev/null 2>&1 || fail "kdtrace render --spp 4 failed"
 drag_lines=$(awk -v n="$lines_before" '!/^#/ { k++; if (k > n && $2 != "1/1") c++ } END { print c + 0 }' "$work/frames.tsv")
@@ -189,14 +215,14 @@ awk -v n="$lines_before" '!/^#/ { k++; if (k <= n) next
     else if (lastlow != "" && full == "") full = $1 - lastlow }
   END { print "slow", slow + 0; print "full", full + 0 }' "$work/frames.tsv" >"$work/figures.txt"
 med=$(awk '$1 == "dt" { print $2 }' "$work/figures.txt" | sort -g | awk '{ v[NR] = $1 } END { print NR ? v[int((NR + 1) / 2)] : 0 }')
-note "live drag: median $(awk -v d="$med" 'BEGIN { printf "%.1f", d > 0 ? 1 / d : 0 }') fps between displayed frames, slowest frame $(awk '$1 == "slow" { print $2 }' "$work/figures.txt") ms, full resolution 1 spp $(awk '$1 == "full" { print $2 }' "$work/figures.txt") s after the last low-resolution frame"
+note "live drag: median $(awk -v d="$med" 'BEGIN { printf "%.1f", (d > 0 ? 1 / d : 0) }') fps between displayed frames, slowest frame $(awk '$1 == "slow" { print $2 }' "$work/figures.txt") ms, full resolution 1 spp $(awk '$1 == "full" { print $2 }' "$work/figures.txt") s after the last low-resolution frame"
 for shot in live-still traced; do
   p=$(psnr "$work/$shot.png" "$work/cli-spp4.png")
   d=$(compare -metric AE "$work/$shot.png" "$work/cli-spp4.png" null: 2>&1)
   note "live $shot: PSNR to kdtrace render --spp 4 = $p dB, $d pixels differ"
   at_least "$p" 40 || fail "the converged live image ($shot) differs from kdtrace render"
 done
-p=$(psnr "$work/view-0.png" "$work/view-1.png")
+p=$(psnr "$work/view-0.png" "$work/view-3.png")
 note "live: PSNR(GL before x, GL after y) = $p dB"
 at_least "$p" 60 || fail "y did not return to the OpenGL image from live mode"
 cp "$work/frames.tsv" "${KDTRACE_E2E_FRAME_LOG:-/dev/null}" 2>/dev/null || true
@@ -221,6 +247,18 @@ if [ -n "${KDTRACE_E2E_SCREENSHOTS:-}" ]; then
   key x
   sleep 2
   import -window "$wid" "$out/viewer-tracing.png"
+  quit_viewer
+  # Live mode: converged at 4 spp, then mid-drag (the panel shows the resolution factor).
+  start_viewer "$scene" --width 960 --height 640 --threads 2 --live --spp 4 \
+    --screenshot-on-trace-done "$work/shot-live.png"
+  key x
+  wait_file "$work/shot-live.png"
+  sleep 0.3
+  import -window "$wid" "$out/viewer-live-converged.png"
+  xdotool mousemove --window "$wid" 480 320 sleep 0.05 mousedown 1
+  for i in $(seq 20); do xdotool mousemove --window "$wid" $((480 + 8 * i)) $((320 + i)) sleep 0.05; done
+  import -window "$wid" "$out/viewer-live-drag.png"
+  xdotool mouseup 1
   quit_viewer
   note "screenshots in $out"
 fi
