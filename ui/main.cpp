@@ -1,5 +1,6 @@
 // kdtrace-view: the interactive viewer. OpenGL preview with the tracer's Phong shading and camera;
 // 'x' ray traces the view, 'y' returns to OpenGL (see docs/viewer.md).
+#include <malloc.h>
 #include <cstdio>
 #include <exception>
 #include <map>
@@ -109,6 +110,11 @@ int runViewer(Args args) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // Live mode allocates and frees full-resolution buffers whenever a refinement starts and is
+  // cancelled. glibc raises its mmap threshold after each such free, so later ones came from the
+  // heap and stayed resident (+34 to +50 MB over a 60 s drag, bench/viewer_soak.sh); a fixed
+  // threshold returns every buffer above 1 MiB to the system when it is freed.
+  mallopt(M_MMAP_THRESHOLD, 1 << 20);
   CLI::App app{"kdtrace-view: OpenGL preview and interactive ray tracing of a scene"};
   Args args;
   addOptions(app, args);
