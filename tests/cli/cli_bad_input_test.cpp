@@ -43,6 +43,14 @@ TEST(CliBadInput, UnknownKeyIsNamed) {
   expectRefused(dir, "render " + scene.string(), "bogus_key");
 }
 
+TEST(CliBadInput, MissingNormalTextureIsNamed) {
+  TempDir dir("normal-map");
+  const auto scene =
+      dir.write("bumpy.json", R"({"materials": {"m": {"normal_texture": "no-such-normals.png"}},
+      "objects": [{"shape": "sphere", "material": "m"}]})");
+  expectRefused(dir, "render " + scene.string(), "no-such-normals.png");
+}
+
 TEST(CliBadInput, NanVertexIsNamed) {
   TempDir dir("nan");
   const auto mesh = dir.write("nan.obj", "v 0 0 0\nv 1 0 0\nv nan 1 0\nf 1 2 3\n");

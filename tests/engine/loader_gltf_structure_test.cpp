@@ -111,8 +111,9 @@ TEST(LoaderGltfStructure, RequiredExtensionNotImplementedIsAnErrorNamingIt) {
   EXPECT_EQ(errorOf(dir, p), prefix(dir) +
                                  R"(extensionsRequired[0]: "KHR_draco_mesh_compression" is )"
                                  "required by the file and not implemented (kdtrace reads "
-                                 "KHR_lights_punctual, KHR_materials_ior, "
-                                 "KHR_materials_transmission)");
+                                 "KHR_lights_punctual, KHR_materials_emissive_strength, "
+                                 "KHR_materials_ior, KHR_materials_transmission, "
+                                 "KHR_texture_transform)");
 }
 
 TEST(LoaderGltfStructure, OptionalExtensionNotImplementedGivesOneWarning) {

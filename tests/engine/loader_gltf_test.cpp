@@ -88,9 +88,13 @@ TEST(LoaderGltf, BaseColourTexturesComeFromFilesAndEmbeddedImages) {
   EXPECT_EQ(b.materials.at(std::size_t(b.meshes.at(0).material)).diffuseTexture, 0);
   EXPECT_EQ(b.meshes[0].uvs.size(), b.meshes[0].positions.size());
   const Scene h = loadScene(helmet);  // images in bufferViews of the .glb
-  ASSERT_EQ(h.textures.size(), 1u);
-  EXPECT_EQ(h.textures[0].width, 2048);
-  EXPECT_EQ(h.textures[0].texels.size(), std::size_t(2048) * 2048);
+  // Base colour, normal and emissive maps (metallic-roughness is reduced to its means).
+  ASSERT_EQ(h.textures.size(), 3u);
+  const Material& m = h.materials.at(std::size_t(h.meshes.at(0).material));
+  ASSERT_GE(m.diffuseTexture, 0);
+  const Texture& base = h.textures.at(std::size_t(m.diffuseTexture));
+  EXPECT_EQ(base.width, 2048);
+  EXPECT_EQ(base.texels.size(), std::size_t(2048) * 2048);
 }
 #endif
 

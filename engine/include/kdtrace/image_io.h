@@ -38,8 +38,9 @@ void writeImagePart(const std::filesystem::path& path, const Image& image, const
 ImagePart readImagePart(const std::filesystem::path& path);
 
 /// Reads an image for use as a texture: sRGB-encoded 8/16-bit formats are decoded to linear,
-/// float formats (EXR, HDR) taken as linear; grayscale is spread to RGB. Throws InputError.
-Texture readTexture(const std::filesystem::path& path);
+/// float formats (EXR, HDR) taken as linear; grayscale is spread to RGB. With `linear` (data maps
+/// such as normal maps) integer formats are value / max instead. Throws InputError.
+Texture readTexture(const std::filesystem::path& path, bool linear = false);
 
 /// Reads back an image as linear float RGB (for tests and comparisons). Throws InputError.
 Image readImage(const std::filesystem::path& path);

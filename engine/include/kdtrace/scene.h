@@ -23,6 +23,19 @@ struct Material {
   glm::vec3 kt{0.0f};       ///< transmission weight
   float ior = 1.5f;         ///< index of refraction of the inside (outside is 1)
   int diffuseTexture = -1;  ///< index into Scene::textures, or -1; multiplies kd (and ka)
+  /// Each texture's uv map (glTF KHR_texture_transform), applied to the mesh's uv as
+  /// M · (u, v, 1) in Texture's convention (v = 1 at the top row); the identity leaves uv as is.
+  glm::mat3 diffuseUvTransform{1.0f};
+  /// Tangent-space normal map (Texture::linear data, glTF's convention: +X along the tangent, +Y
+  /// along the bitangent, +Z out of the surface), or -1. The mesh needs Mesh::tangents.
+  int normalTexture = -1;
+  float normalScale = 1.0f;  ///< scales the map's X and Y (glTF normalTexture.scale)
+  glm::mat3 normalUvTransform{1.0f};
+  /// Emitted radiance, added to the local term: seen directly and in reflections, but it lights
+  /// no other surface (Whitted: only lights do).
+  glm::vec3 ke{0.0f};
+  int emissiveTexture = -1;  ///< sRGB colour map multiplying ke, or -1
+  glm::mat3 emissiveUvTransform{1.0f};
 };
 
 struct Light {
@@ -51,14 +64,19 @@ struct Texture {
   int width = 0, height = 0;
   std::vector<glm::vec3> texels;
   Wrap wrapS = Wrap::Repeat, wrapT = Wrap::Repeat;
+  /// Data, not colour (normal maps): integer formats are the stored value / max, not sRGB-decoded.
+  bool linear = false;
 };
 
-/// Indexed triangle mesh in world space. normals and uvs are empty or one per position.
+/// Indexed triangle mesh in world space. normals, uvs and tangents are empty or one per position.
 struct Mesh {
   std::string name;
   std::vector<glm::vec3> positions;
   std::vector<glm::vec3> normals;
   std::vector<glm::vec2> uvs;
+  /// For normal maps, glTF's TANGENT convention: xyz a unit tangent along +u, w = ±1 the
+  /// handedness, bitangent = w · cross(normal, tangent) (along +v in Texture's convention).
+  std::vector<glm::vec4> tangents;
   std::vector<glm::uvec3> triangles;
   int material = 0;  ///< index into Scene::materials
 };

@@ -17,8 +17,10 @@ namespace kdtrace {
 struct SurfaceHit {
   glm::vec3 position;         ///< from the barycentrics, not org + t·dir (smaller error)
   glm::vec3 geometricNormal;  ///< unit, from the triangle's winding (v1-v0)×(v2-v0)
-  glm::vec3 shadingNormal;    ///< unit, vertex normals interpolated with (u, v); geometric if none
-  glm::vec2 uv{0.0f};         ///< texture coordinates (0 when the mesh has none)
+  /// Unit: vertex normals interpolated with (u, v), geometric if none; bent by the material's
+  /// normal map if it has one. The geometric normal alone decides sides and ray offsets.
+  glm::vec3 shadingNormal;
+  glm::vec2 uv{0.0f};  ///< texture coordinates (0 when the mesh has none)
   /// Per-component bound on the rounding error of `position`, γ(7)·Σ|b_i·p_i| ("Physically Based
   /// Rendering" 3rd ed. §3.9): what the secondary-ray offset (render/ray_offset.h) moves past.
   glm::vec3 pointError{0.0f};
@@ -66,6 +68,10 @@ class SceneGeometry {
 
  private:
   glm::vec3 local(glm::vec3 world) const { return world - origin_; }
+  /// The interpolated normal `normal` bent by material `m`'s normal map at `uv` (unit; `fallback`
+  /// where the result has no direction).
+  glm::vec3 perturbedNormal(const Material& m, glm::vec2 uv, glm::vec3 tangent, float handedness,
+                            glm::vec3 normal, glm::vec3 fallback) const;
 
   const Scene& scene_;
   glm::vec3 origin_{0.0f};

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "kdtrace/error.h"
+#include "shading/texture_sampling.h"
 
 namespace kdtrace {
 namespace {
@@ -26,12 +27,18 @@ void validate(const Scene& scene) {
     if (tex.width <= 0 || tex.height <= 0 ||
         tex.texels.size() != std::size_t(tex.width) * std::size_t(tex.height))
       throw InputError(where, "texture '" + tex.name + "' has no or inconsistent texels");
+  const auto missing = [&](int t) { return t < -1 || t >= int(scene.textures.size()); };
   for (const Material& m : scene.materials)
-    if (m.diffuseTexture < -1 || m.diffuseTexture >= int(scene.textures.size()))
+    if (missing(m.diffuseTexture) || missing(m.normalTexture) || missing(m.emissiveTexture))
       throw InputError(where, "material '" + m.name + "' names a missing texture");
   for (const Mesh& mesh : scene.meshes) {
     if (mesh.material < 0 || mesh.material >= int(scene.materials.size()))
       throw InputError(where, "mesh '" + mesh.name + "' names a missing material");
+    const bool mapped = scene.materials[std::size_t(mesh.material)].normalTexture >= 0;
+    if ((mapped || !mesh.tangents.empty()) && mesh.tangents.size() != mesh.positions.size())
+      throw InputError(where, "mesh '" + mesh.name +
+                                  "' has a normal map and not one tangent per "
+                                  "position (computeTangents makes them)");
     if (!mesh.normals.empty() && mesh.normals.size() != mesh.positions.size())
       throw InputError(where, "mesh '" + mesh.name + "' has normals not one per position");
     if (!mesh.uvs.empty() && mesh.uvs.size() != mesh.positions.size())
@@ -50,6 +57,19 @@ glm::vec3 unitOr(glm::vec3 v, glm::vec3 fallback) {
 }
 
 }  // namespace
+
+glm::vec3 SceneGeometry::perturbedNormal(const Material& m, glm::vec2 uv, glm::vec3 tangent,
+                                         float handedness, glm::vec3 normal,
+                                         glm::vec3 fallback) const {
+  // glTF 2.0, "Materials / normalTexture": n = normalize((2·texel − 1) · (scale, scale, 1)) in
+  // the frame (T, B, N), with B = w · cross(N, T) from the interpolated, unnormalised vectors as
+  // MikkTSpace's pixel shader does it. A texel encoding (0, 0, 1) gives exactly normalize(N).
+  const Texture& map = scene_.textures[std::size_t(m.normalTexture)];
+  const glm::vec3 texel = sampleBilinear(map, transformUv(m.normalUvTransform, uv));
+  const glm::vec3 c = (2.0f * texel - 1.0f) * glm::vec3(m.normalScale, m.normalScale, 1.0f);
+  const glm::vec3 bitangent = handedness * glm::cross(normal, tangent);
+  return unitOr(c.x * tangent + c.y * bitangent + c.z * normal, fallback);
+}
 
 glm::vec3 sceneOrigin(const Scene& scene) {
   glm::vec3 lo(std::numeric_limits<float>::infinity()), hi(-lo);
@@ -126,13 +146,20 @@ SurfaceHit SceneGeometry::surface(const kdt::Hit& hit) const {
   // fallback keeps a hand-made Hit on a degenerate one from producing NaN.
   s.geometricNormal = unitOr(glm::cross(p1 - p0, p2 - p0), glm::vec3(0.0f, 0.0f, 1.0f));
   s.shadingNormal = s.geometricNormal;
+  glm::vec3 interpolated = s.geometricNormal;
   if (!mesh.normals.empty()) {
-    const glm::vec3 n =
+    interpolated =
         w * mesh.normals[idx.x] + hit.u * mesh.normals[idx.y] + hit.v * mesh.normals[idx.z];
-    s.shadingNormal = unitOr(n, s.geometricNormal);
+    s.shadingNormal = unitOr(interpolated, s.geometricNormal);
   }
   if (!mesh.uvs.empty())
     s.uv = w * mesh.uvs[idx.x] + hit.u * mesh.uvs[idx.y] + hit.v * mesh.uvs[idx.z];
+  if (s.material->normalTexture >= 0) {
+    const glm::vec4 t =
+        w * mesh.tangents[idx.x] + hit.u * mesh.tangents[idx.y] + hit.v * mesh.tangents[idx.z];
+    s.shadingNormal = perturbedNormal(*s.material, s.uv, glm::vec3(t), t.w < 0.0f ? -1.0f : 1.0f,
+                                      interpolated, s.shadingNormal);
+  }
   return s;
 }
 

@@ -139,12 +139,12 @@ RawImage readRaw(OIIO::ImageInput& in, const std::filesystem::path& path,
 }
 
 /// RGB from 1-2 channels (grey, grey + alpha), 3 (RGB) or 4+ (RGBA...: the rest dropped).
-std::vector<glm::vec3> rgbOf(const RawImage& raw) {
+std::vector<glm::vec3> rgbOf(const RawImage& raw, bool decode = true) {
   std::vector<glm::vec3> rgb(std::size_t(raw.width) * raw.height);
   for (std::size_t i = 0; i < rgb.size(); ++i) {
     const float* p = &raw.values[i * raw.channels];
     glm::vec3 c = raw.channels < 3 ? glm::vec3(p[0]) : glm::vec3(p[0], p[1], p[2]);
-    if (raw.encoded) c = {srgbToLinear(c.x), srgbToLinear(c.y), srgbToLinear(c.z)};
+    if (raw.encoded && decode) c = {srgbToLinear(c.x), srgbToLinear(c.y), srgbToLinear(c.z)};
     rgb[i] = c;
   }
   return rgb;
@@ -272,14 +272,15 @@ ImagePart readImagePart(const std::filesystem::path& path) {
   return part;
 }
 
-Texture readTexture(const std::filesystem::path& path) {
+Texture readTexture(const std::filesystem::path& path, bool linear) {
   auto in = openInput(path);
   const RawImage raw = readRaw(*in, path);
   Texture tex;
   tex.name = path.string();
   tex.width = raw.width;
   tex.height = raw.height;
-  tex.texels = rgbOf(raw);
+  tex.texels = rgbOf(raw, !linear);
+  tex.linear = linear;
   return tex;
 }
 

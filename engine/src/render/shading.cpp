@@ -50,13 +50,25 @@ HitShading beginShading(const Scene& scene, const SurfaceHit& hit, glm::vec3 dir
   HitShading s;
   s.hit = &hit;
   s.dir = dir;
-  // Shade the side the ray arrives from.
-  s.n = glm::dot(hit.shadingNormal, dir) > 0.0f ? -hit.shadingNormal : hit.shadingNormal;
+  // Shade the side the ray arrives from. A normal map may bend the normal away from a viewer it
+  // faces, so with one the triangle's side decides (docs/scene-format.md, "Normal maps").
+  const glm::vec3 side = m.normalTexture >= 0 ? hit.geometricNormal : hit.shadingNormal;
+  s.n = glm::dot(side, dir) > 0.0f ? -hit.shadingNormal : hit.shadingNormal;
   glm::vec3 texture(1.0f);
   if (m.diffuseTexture >= 0)
-    texture = sampleBilinear(scene.textures[std::size_t(m.diffuseTexture)], hit.uv);
+    texture = sampleBilinear(scene.textures[std::size_t(m.diffuseTexture)],
+                             transformUv(m.diffuseUvTransform, hit.uv));
   s.kd = m.kd * texture;
   s.local = scene.ambient * m.ka * texture;
+  // Emission is seen (here, and so in mirrors and through glass) but lights nothing: in Whitted's
+  // model only the lights cast light. Skipped when zero, which keeps other images bit-identical.
+  if (m.ke != glm::vec3(0.0f)) {
+    glm::vec3 emitted = m.ke;
+    if (m.emissiveTexture >= 0)
+      emitted *= sampleBilinear(scene.textures[std::size_t(m.emissiveTexture)],
+                                transformUv(m.emissiveUvTransform, hit.uv));
+    s.local += emitted;
+  }
   return s;
 }
 

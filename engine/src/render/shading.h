@@ -41,7 +41,7 @@ struct HitShading {
   glm::vec3 dir{0.0f};    ///< unit direction of the arriving ray
   glm::vec3 n{0.0f};      ///< shading normal on the side the ray arrives from
   glm::vec3 kd{0.0f};     ///< diffuse reflectance, textured
-  glm::vec3 local{0.0f};  ///< what needs no ray: the ambient term
+  glm::vec3 local{0.0f};  ///< what needs no ray: the ambient term plus emission
 };
 
 HitShading beginShading(const Scene& scene, const SurfaceHit& hit, glm::vec3 dir);

@@ -147,7 +147,7 @@ std::uint64_t encodedImagePixels(const std::vector<unsigned char>& b) {
 }
 
 Texture textureFromPixels(const std::vector<unsigned char>& pixels, int width, int height,
-                          int components, int bits, const std::string& where) {
+                          int components, int bits, const std::string& where, bool linear) {
   if (width <= 0 || height <= 0 || components < 1 || components > 4 || (bits != 8 && bits != 16))
     throw InputError(where, "embedded image has an unsupported layout (" + std::to_string(width) +
                                 "x" + std::to_string(height) + ", " + std::to_string(components) +
@@ -163,12 +163,13 @@ Texture textureFromPixels(const std::vector<unsigned char>& pixels, int width, i
   }();
   const auto channel = [&](std::size_t i, int c) {
     const std::size_t at = (i * std::size_t(components) + std::size_t(c)) * bytes;
-    if (bytes == 1) return table8[pixels[at]];
+    if (bytes == 1) return linear ? float(pixels[at]) / 255.0f : table8[pixels[at]];
     std::uint16_t v;
     std::memcpy(&v, &pixels[at], 2);
-    return srgbToLinear(float(v) / 65535.0f);
+    return linear ? float(v) / 65535.0f : srgbToLinear(float(v) / 65535.0f);
   };
   Texture t;
+  t.linear = linear;
   t.width = width;
   t.height = height;
   t.texels.resize(texels);
@@ -177,6 +178,16 @@ Texture textureFromPixels(const std::vector<unsigned char>& pixels, int width, i
     t.texels[i] =
         grey ? glm::vec3(channel(i, 0)) : glm::vec3(channel(i, 0), channel(i, 1), channel(i, 2));
   return t;
+}
+
+glm::mat3 uvTransformFromGltf(glm::vec2 offset, float rotation, glm::vec2 scale) {
+  const float c = std::cos(rotation), s = std::sin(rotation);
+  // Column-major like GLSL's mat3, entry for entry as the extension's README writes them.
+  const glm::mat3 t(1, 0, 0, 0, 1, 0, offset.x, offset.y, 1);
+  const glm::mat3 r(c, s, 0, -s, c, 0, 0, 0, 1);
+  const glm::mat3 sc(scale.x, 0, 0, 0, scale.y, 0, 0, 0, 1);
+  const glm::mat3 flip(1, 0, 0, 0, -1, 0, 0, 1, 1);  // (u, v) -> (u, 1 - v), its own inverse
+  return flip * t * r * sc * flip;
 }
 
 }  // namespace kdtrace

@@ -54,8 +54,15 @@ glm::vec2 meanMetallicRoughness(const Texture& decoded);
 std::uint64_t encodedImagePixels(const std::vector<unsigned char>& bytes);
 
 /// sRGB-encoded 8- or 16-bit pixels (1-4 channels, row 0 at the top) to linear RGB; grey is spread
-/// to RGB and alpha ignored. Throws InputError naming `where` when the buffer does not match.
+/// to RGB and alpha ignored. With `linear` (data maps) the values are value / max, not decoded.
+/// Throws InputError naming `where` when the buffer does not match.
 Texture textureFromPixels(const std::vector<unsigned char>& pixels, int width, int height,
-                          int components, int bits, const std::string& where);
+                          int components, int bits, const std::string& where, bool linear = false);
+
+/// KHR_texture_transform's uv' = T(offset) · R(rotation) · S(scale) · uv (the extension's README:
+/// R = mat3(cos, sin, 0, −sin, cos, 0, 0, 0, 1), column-major, rotation in radians), turned into
+/// Texture's uv convention (v_ours = 1 − v_glTF) for Material's uv transforms: F · M · F with
+/// F(u, v) = (u, 1 − v).
+glm::mat3 uvTransformFromGltf(glm::vec2 offset, float rotation, glm::vec2 scale);
 
 }  // namespace kdtrace

@@ -265,7 +265,26 @@ class Importer {
       for (std::size_t i = 0; i < vn.count; ++i)
         mesh.normals.push_back({vn.component(i, 0), vn.component(i, 1), vn.component(i, 2)});
     }
-    const std::string uvSet = "TEXCOORD_" + std::to_string(texCoordSet(p));
+    if (const int t = attribute(p, "TANGENT"); t >= 0) {
+      const AccessorView vt =
+          view(t, w + " TANGENT", {TINYGLTF_COMPONENT_TYPE_FLOAT}, TINYGLTF_TYPE_VEC4);
+      if (vt.count != vp.count) fail(w + ": TANGENT count differs from POSITION count");
+      for (std::size_t i = 0; i < vt.count; ++i)
+        mesh.tangents.push_back({vt.component(i, 0), vt.component(i, 1), vt.component(i, 2),
+                                 vt.component(i, 3) < 0.0f ? -1.0f : 1.0f});
+      const auto unusable = [](glm::vec4 t) {
+        const float len = glm::length(glm::vec3(t));
+        return !(len > 0.0f) || !std::isfinite(len);
+      };
+      if (std::any_of(mesh.tangents.begin(), mesh.tangents.end(), unusable)) {
+        warn(w + ": TANGENT has zero or non-finite vectors: tangents computed from uvs instead");
+        mesh.tangents.clear();
+      }
+    }
+    const int set = texCoordSet(p);
+    const std::string uvSet = "TEXCOORD_" + std::to_string(set);
+    if (set > 0 && attribute(p, uvSet.c_str()) < 0)
+      fail(w + ": its material's textures read " + uvSet + ", which the primitive lacks");
     if (const int t = attribute(p, uvSet.c_str()); t >= 0) {
       const AccessorView vt =
           view(t, w + " " + uvSet,
@@ -284,14 +303,53 @@ class Importer {
     scene_.meshes.push_back(std::move(mesh));
   }
 
-  /// The UV set the primitive's base colour texture reads (its texCoord), else 0.
+  /// The UV set the primitive's material's textures read (texCoord, or KHR_texture_transform's),
+  /// else 0. One set per material: the tracer and the viewer carry one uv per vertex.
   int texCoordSet(const tinygltf::Primitive& p) const {
     if (import_.materialOverride >= 0 || p.material < 0 ||
         std::size_t(p.material) >= model_.materials.size())
       return 0;
-    const tinygltf::TextureInfo& t =
-        model_.materials[std::size_t(p.material)].pbrMetallicRoughness.baseColorTexture;
-    return t.index >= 0 && t.texCoord > 0 ? t.texCoord : 0;
+    const tinygltf::Material& g = model_.materials[std::size_t(p.material)];
+    const std::string w = "materials[" + std::to_string(p.material) + "]";
+    int set = -1;
+    const auto use = [&](int index, int texCoord, const tinygltf::ExtensionMap& ext,
+                         const char* what) {
+      if (index < 0) return;
+      const int s = texCoordOf(texCoord, ext);
+      if (set >= 0 && s != set)
+        fail(w + "." + what + " reads TEXCOORD_" + std::to_string(s) + ", another of its " +
+             "textures TEXCOORD_" + std::to_string(set) + ": one uv set per material is read");
+      set = s;
+    };
+    const auto& base = g.pbrMetallicRoughness.baseColorTexture;
+    use(base.index, base.texCoord, base.extensions, "baseColorTexture");
+    use(g.normalTexture.index, g.normalTexture.texCoord, g.normalTexture.extensions,
+        "normalTexture");
+    use(g.emissiveTexture.index, g.emissiveTexture.texCoord, g.emissiveTexture.extensions,
+        "emissiveTexture");
+    return std::max(set, 0);
+  }
+
+  /// KHR_texture_transform's texCoord replaces the textureInfo's own.
+  static int texCoordOf(int texCoord, const tinygltf::ExtensionMap& ext) {
+    const auto x = ext.find("KHR_texture_transform");
+    if (x != ext.end() && x->second.Has("texCoord"))
+      return x->second.Get("texCoord").GetNumberAsInt();
+    return std::max(texCoord, 0);
+  }
+
+  /// A textureInfo's KHR_texture_transform as a uv matrix (identity without one).
+  static glm::mat3 uvTransform(const tinygltf::ExtensionMap& ext) {
+    const auto x = ext.find("KHR_texture_transform");
+    if (x == ext.end()) return glm::mat3(1.0f);
+    const tinygltf::Value& v = x->second;
+    const auto pair = [&](const char* key, float fallback) {
+      const tinygltf::Value& a = v.Get(key);
+      if (!a.IsArray() || a.ArrayLen() != 2) return glm::vec2(fallback);
+      return glm::vec2(a.Get(0).GetNumberAsDouble(), a.Get(1).GetNumberAsDouble());
+    };
+    const float rotation = v.Has("rotation") ? float(v.Get("rotation").GetNumberAsDouble()) : 0.0f;
+    return uvTransformFromGltf(pair("offset", 0.0f), rotation, pair("scale", 1.0f));
   }
 
   /// Scales the metallic and roughness factors by the means of the metallicRoughnessTexture's
@@ -364,11 +422,33 @@ class Importer {
     Material m = phongFromPbr(pbr);
     m.name = g.name.empty() ? w : g.name;
     applyExtras(m, g.extras, w + ".extras");
-    if (g.pbrMetallicRoughness.baseColorTexture.index >= 0)
-      m.diffuseTexture = texture(g.pbrMetallicRoughness.baseColorTexture.index);
+    if (const auto& t = g.pbrMetallicRoughness.baseColorTexture; t.index >= 0) {
+      m.diffuseTexture = texture(t.index);
+      m.diffuseUvTransform = uvTransform(t.extensions);
+    }
+    applyNormalAndEmission(g, m);
     slot = int(scene_.materials.size());
     scene_.materials.push_back(std::move(m));
     return slot;
+  }
+
+  /// normalTexture (read as data, with its scale), emissiveFactor × KHR_materials_emissive_strength
+  /// and emissiveTexture, each texture with its KHR_texture_transform.
+  void applyNormalAndEmission(const tinygltf::Material& g, Material& m) {
+    if (g.normalTexture.index >= 0) {
+      m.normalTexture = texture(g.normalTexture.index, true);
+      m.normalScale = float(g.normalTexture.scale);
+      m.normalUvTransform = uvTransform(g.normalTexture.extensions);
+    }
+    if (g.emissiveFactor.size() == 3)
+      m.ke = glm::vec3(g.emissiveFactor[0], g.emissiveFactor[1], g.emissiveFactor[2]);
+    const auto s = g.extensions.find("KHR_materials_emissive_strength");
+    if (s != g.extensions.end() && s->second.Has("emissiveStrength"))
+      m.ke *= float(s->second.Get("emissiveStrength").GetNumberAsDouble());
+    if (g.emissiveTexture.index >= 0 && m.ke != glm::vec3(0.0f)) {
+      m.emissiveTexture = texture(g.emissiveTexture.index);
+      m.emissiveUvTransform = uvTransform(g.emissiveTexture.extensions);
+    }
   }
 
   /// Material `extras` written by hand override the PBR mapping (keys as in the JSON format).
@@ -397,7 +477,8 @@ class Importer {
     }
   }
 
-  int texture(int index) {
+  /// Scene::textures' index for glTF texture `index`, as data (Texture::linear) or sRGB colour.
+  int texture(int index, bool linear = false) {
     if (std::size_t(index) >= model_.textures.size())
       fail("texture index " + std::to_string(index) + " out of range");
     const tinygltf::Texture& t = model_.textures[std::size_t(index)];
@@ -414,7 +495,7 @@ class Importer {
       const fs::path path = resolveReference(where_, label, file_.parent_path(),
                                              decodeUri(image.uri), Reach::InsideFolder);
       try {
-        return addTextureFile(scene_, path, s, u);
+        return addTextureFile(scene_, path, s, u, linear);
       } catch (const InputError& e) {
         fail("images[" + std::to_string(t.source) + "]: " + e.what());
       }
@@ -422,11 +503,11 @@ class Importer {
     const std::string name = where_ + "#images[" + std::to_string(t.source) + "]";
     for (std::size_t i = 0; i < scene_.textures.size(); ++i)
       if (scene_.textures[i].name == name && scene_.textures[i].wrapS == s &&
-          scene_.textures[i].wrapT == u)
+          scene_.textures[i].wrapT == u && scene_.textures[i].linear == linear)
         return int(i);
     const tinygltf::Image decoded = decodeImage(image, t.source, where_);
     Texture tex = textureFromPixels(decoded.image, decoded.width, decoded.height, decoded.component,
-                                    decoded.bits, where_ + ": " + name);
+                                    decoded.bits, where_ + ": " + name, linear);
     tex.name = name;
     tex.wrapS = s;
     tex.wrapT = u;

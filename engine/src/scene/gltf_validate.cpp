@@ -109,9 +109,11 @@ void Checker::checkExtensions() {
   std::vector<std::string> requiredNames;
   each(root_, "extensionsRequired", "", [&](const json& e, const std::string& w) {
     const std::string name = string(e, w);
+    std::string list;
+    for (const std::string& n : ours) list += (list.empty() ? "" : ", ") + n;
     if (!implemented(name))
       fail(w, "\"" + name + "\" is required by the file and not implemented (kdtrace reads " +
-                  ours[0] + ", " + ours[1] + ", " + ours[2] + ")");
+                  list + ")");
     requiredNames.push_back(name);
   });
   each(root_, "extensionsUsed", "", [&](const json& e, const std::string& w) {
@@ -211,6 +213,16 @@ void Checker::checkTextureInfo(const json& obj, const char* key, const std::stri
   else
     index(i, at(w, "index"), "textures");
   optInteger(*t, "texCoord", w, 0);
+  optNumber(*t, "scale", w);  // normalTexture's (occlusionTexture's strength is not read)
+  const json* e = objectMember(*t, "extensions", w);
+  const std::string wx = at(w, "extensions.KHR_texture_transform");
+  if (const json* x =
+          e ? objectMember(*e, "KHR_texture_transform", at(w, "extensions")) : nullptr) {
+    numbers(*x, "offset", wx, 2);
+    optNumber(*x, "rotation", wx);
+    numbers(*x, "scale", wx, 2);
+    optInteger(*x, "texCoord", wx, 0);
+  }
 }
 
 void Checker::checkMaterial(const json& m, const std::string& w) {
@@ -233,6 +245,8 @@ void Checker::checkMaterial(const json& m, const std::string& w) {
     optNumber(*t, "transmissionFactor", at(we, "KHR_materials_transmission"));
   if (const json* i = objectMember(*e, "KHR_materials_ior", we))
     optNumber(*i, "ior", at(we, "KHR_materials_ior"));
+  if (const json* s = objectMember(*e, "KHR_materials_emissive_strength", we))
+    optNumber(*s, "emissiveStrength", at(we, "KHR_materials_emissive_strength"), 0.0);
 }
 
 void Checker::checkImage(const json& i, const std::string& w) {
@@ -297,8 +311,9 @@ void Checker::checkLight(const json& l, const std::string& w) {
 }  // namespace
 
 const std::vector<std::string>& implementedGltfExtensions() {
-  static const std::vector<std::string> names = {"KHR_lights_punctual", "KHR_materials_ior",
-                                                 "KHR_materials_transmission"};
+  static const std::vector<std::string> names = {
+      "KHR_lights_punctual", "KHR_materials_emissive_strength", "KHR_materials_ior",
+      "KHR_materials_transmission", "KHR_texture_transform"};
   return names;
 }
 

@@ -32,6 +32,13 @@ void transformMesh(Mesh& mesh, const glm::mat4& m, const std::string& where) {
     const float len = glm::length(t);
     n = len > 0.0f ? t / len : t;
   }
+  // Tangents are directions along the surface (dP/du), moved by the linear part itself; a
+  // mirroring transform also flips cross(normal, tangent), so the handedness w flips with it.
+  for (glm::vec4& t : mesh.tangents) {
+    const glm::vec3 d = linear * glm::vec3(t);
+    const float len = glm::length(d);
+    t = glm::vec4(len > 0.0f ? d / len : d, det < 0.0f ? -t.w : t.w);
+  }
   // A mirroring transform flips the winding, and with it the geometric normal the shader derives
   // from (v1-v0)x(v2-v0): swap two corners so outward stays outward.
   if (det < 0.0f)
@@ -54,6 +61,11 @@ void validateMesh(const Mesh& mesh, const std::string& where) {
   for (std::size_t i = 0; i < mesh.uvs.size(); ++i)
     if (!std::isfinite(mesh.uvs[i].x) || !std::isfinite(mesh.uvs[i].y))
       throw InputError(where, name + ": uv " + std::to_string(i) + " is not finite");
+  if (!mesh.tangents.empty() && mesh.tangents.size() != mesh.positions.size())
+    throw InputError(where, name + ": tangent count differs from position count");
+  for (std::size_t i = 0; i < mesh.tangents.size(); ++i)
+    if (!finite(glm::vec3(mesh.tangents[i])) || !(glm::length(glm::vec3(mesh.tangents[i])) > 0.0f))
+      throw InputError(where, name + ": tangent " + std::to_string(i) + " is not finite or zero");
   const std::size_t n = mesh.positions.size();
   for (std::size_t i = 0; i < mesh.triangles.size(); ++i) {
     const glm::uvec3 t = mesh.triangles[i];

@@ -21,7 +21,8 @@ struct MeshImport {
   LoadOptions load;
 };
 
-/// Positions by `m`, normals by its inverse transpose (re-normalised). Throws InputError naming
+/// Positions and tangents by `m` (tangents re-normalised, their handedness flipped by a mirroring
+/// `m`), normals by its inverse transpose (re-normalised). Throws InputError naming
 /// `where` if `m` is singular or not finite.
 void transformMesh(Mesh& mesh, const glm::mat4& m, const std::string& where);
 

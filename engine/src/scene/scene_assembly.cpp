@@ -11,14 +11,14 @@
 namespace kdtrace {
 
 int addTextureFile(Scene& scene, const std::filesystem::path& file, Texture::Wrap wrapS,
-                   Texture::Wrap wrapT) {
+                   Texture::Wrap wrapT, bool linear) {
   const std::string key = file.lexically_normal().string();
   for (std::size_t i = 0; i < scene.textures.size(); ++i) {
     const Texture& t = scene.textures[i];
-    if (t.name == key && t.wrapS == wrapS && t.wrapT == wrapT) return int(i);
+    if (t.name == key && t.wrapS == wrapS && t.wrapT == wrapT && t.linear == linear) return int(i);
   }
   requireRegularFile(file);
-  Texture texture = readTexture(file);
+  Texture texture = readTexture(file, linear);
   texture.name = key;
   texture.wrapS = wrapS;
   texture.wrapT = wrapT;

@@ -9,11 +9,12 @@
 
 namespace kdtrace {
 
-/// The index of the texture read from `file` (through readTexture), reading it only the first
-/// time a scene asks for it. Throws InputError (see requireRegularFile, readTexture).
+/// The index of the texture read from `file` (through readTexture, as data when `linear`), reading
+/// it only the first time a scene asks for it. Throws InputError (see requireRegularFile,
+/// readTexture).
 int addTextureFile(Scene& scene, const std::filesystem::path& file,
                    Texture::Wrap wrapS = Texture::Wrap::Repeat,
-                   Texture::Wrap wrapT = Texture::Wrap::Repeat);
+                   Texture::Wrap wrapT = Texture::Wrap::Repeat, bool linear = false);
 
 /// A camera looking at the centre of the meshes' bounding box from +Z (a little above), far enough
 /// that the whole bounding sphere fits the vertical field of view.

@@ -118,9 +118,39 @@ int readChecker(const Reader& r, Scene& scene, const json& j, const std::string&
   return int(scene.textures.size()) - 1;
 }
 
+/// The texture a material's `key` names by path (read as data when `linear`).
+int readTextureFile(const Reader& r, Scene& scene, const json& v, const std::string& w,
+                    const fs::path& folder, bool linear) {
+  const std::string path = r.string(v, w);
+  const fs::path file = resolveReference(r.file(), w, folder, path, Reach::Anywhere);
+  try {
+    return addTextureFile(scene, file, Texture::Wrap::Repeat, Texture::Wrap::Repeat, linear);
+  } catch (const InputError& e) {
+    r.fail(w, e.what());
+  }
+}
+
+/// normal_texture (+ normal_scale), ke and emissive_texture (ke defaults to 1 with a texture).
+void readMaps(const Reader& r, Scene& scene, const json& j, const std::string& w,
+              const fs::path& folder, Material& m) {
+  if (const json* v = find(j, "normal_texture"))
+    m.normalTexture = readTextureFile(r, scene, *v, w + ".normal_texture", folder, true);
+  if (const json* v = find(j, "normal_scale")) {
+    if (m.normalTexture < 0) r.fail(w + ".normal_scale", "needs a normal_texture");
+    m.normalScale = r.number(*v, w + ".normal_scale");
+  }
+  if (const json* v = find(j, "emissive_texture")) {
+    m.emissiveTexture = readTextureFile(r, scene, *v, w + ".emissive_texture", folder, false);
+    m.ke = glm::vec3(1.0f);
+  }
+  if (const json* v = find(j, "ke")) m.ke = r.colour(*v, w + ".ke");
+}
+
 Material readMaterial(const Reader& r, Scene& scene, const json& j, const std::string& w,
                       const fs::path& folder) {
-  r.keys(j, w, {"ka", "kd", "ks", "shininess", "kr", "kt", "ior", "diffuse_texture"});
+  r.keys(j, w,
+         {"ka", "kd", "ks", "shininess", "kr", "kt", "ior", "diffuse_texture", "normal_texture",
+          "normal_scale", "ke", "emissive_texture"});
   Material m;
   if (const json* v = find(j, "ka")) m.ka = r.colour(*v, w + ".ka");
   if (const json* v = find(j, "kd")) m.kd = r.colour(*v, w + ".kd");
@@ -138,15 +168,9 @@ Material readMaterial(const Reader& r, Scene& scene, const json& j, const std::s
   if (const json* v = find(j, "diffuse_texture"); v && v->is_object()) {
     m.diffuseTexture = readChecker(r, scene, *v, w + ".diffuse_texture");
   } else if (v) {
-    const std::string path = r.string(*v, w + ".diffuse_texture");
-    const fs::path file =
-        resolveReference(r.file(), w + ".diffuse_texture", folder, path, Reach::Anywhere);
-    try {
-      m.diffuseTexture = addTextureFile(scene, file);
-    } catch (const InputError& e) {
-      r.fail(w + ".diffuse_texture", e.what());
-    }
+    m.diffuseTexture = readTextureFile(r, scene, *v, w + ".diffuse_texture", folder, false);
   }
+  readMaps(r, scene, j, w, folder, m);
   return m;
 }
 

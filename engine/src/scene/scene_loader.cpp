@@ -9,6 +9,7 @@
 #include "scene/obj_loader.h"
 #include "scene/referenced_file.h"
 #include "scene/scene_json.h"
+#include "scene/tangents.h"
 
 namespace kdtrace {
 
@@ -46,6 +47,7 @@ Scene loadByExtension(const fs::path& path, const LoadOptions& options) {
 
 Scene loadScene(const fs::path& path, const LoadOptions& options) {
   Scene scene = loadByExtension(path, options);
+  addMissingTangents(scene);
   // Still rendered: a sky or background alone is a valid picture.
   if (scene.triangleCount() == 0)
     scene.loadStats.warnings.push_back(path.string() +
