@@ -105,8 +105,10 @@ note "PSNR(after drag and r, GL at start) = $p dB"
 at_least "$p" 60 || fail "the drag did not return to OpenGL, or r did not reset the camera"
 
 # 2. Only ambient and diffuse terms, no shadows (one light, a convex object): the two renderers
-#    agree, untextured and with a bilinear-filtered diffuse texture.
-for flat in "$diffuse" "$project/tests/data/ui/textured_sphere.json"; do
+#    agree, untextured, with a bilinear-filtered diffuse texture, and with a normal map and an
+#    emissive texture (mapped_sphere.json).
+for flat in "$diffuse" "$project/tests/data/ui/textured_sphere.json" \
+  "$project/tests/data/ui/mapped_sphere.json"; do
   rm -f "$work"/view-*.png "$work/traced.png"
   start_viewer "$flat" --width $W --height $H --threads 2 --no-panel \
     --dump-prefix "$work/view" --screenshot-on-trace-done "$work/traced.png"

@@ -1,6 +1,7 @@
-// GLSL of the OpenGL preview: the tracer's local Whitted/Phong term (engine/src/render/whitted.cpp)
+// GLSL of the OpenGL preview: the tracer's local Whitted/Phong term (engine/src/render/shading.cpp)
 // evaluated per fragment, without shadows, reflection or refraction, and encoded to 8-bit sRGB
-// exactly as kdtrace::linearToSrgb8 rounds.
+// exactly as kdtrace::linearToSrgb8 rounds. Normal maps bend the normal as SceneGeometry::surface
+// does; emission is added to the local term; every texture reads uv through its uv transform.
 #pragma once
 
 namespace kdtrace::ui {
@@ -11,14 +12,17 @@ inline constexpr const char* kPhongVertexShader = R"(#version 330 core
 layout(location = 0) in vec3 aPosition;
 layout(location = 1) in vec3 aNormal;
 layout(location = 2) in vec2 aUv;
+layout(location = 3) in vec4 aTangent;
 uniform mat4 uViewProjection;
 out vec3 vPosition;
 out vec3 vNormal;
 out vec2 vUv;
+out vec4 vTangent;
 void main() {
   vPosition = aPosition;  // meshes are in world space
   vNormal = aNormal;
   vUv = aUv;
+  vTangent = aTangent;
   gl_Position = uViewProjection * vec4(aPosition, 1.0);
 }
 )";
@@ -27,6 +31,7 @@ inline constexpr const char* kPhongFragmentShader = R"(#version 330 core
 in vec3 vPosition;
 in vec3 vNormal;
 in vec2 vUv;
+in vec4 vTangent;
 out vec4 fragColour;
 
 const int kMaxLights = 16;
@@ -42,22 +47,49 @@ uniform vec3 uKa, uKd, uKs;
 uniform float uShininess;
 uniform int uHasTexture;
 uniform sampler2D uTexture;
+uniform mat3 uDiffuseUv;
+uniform int uHasNormalMap;
+uniform sampler2D uNormalMap;
+uniform mat3 uNormalUv;
+uniform float uNormalScale;
+uniform vec3 uKe;
+uniform int uHasEmissiveMap;
+uniform sampler2D uEmissiveMap;
+uniform mat3 uEmissiveUv;
 
 float srgb8(float c);  // gl/srgb_shader.h
 
+// The tracer's texel centres put v = 1 at row 0, the first row uploaded (t = 0).
+vec3 lookup(sampler2D map, mat3 uvTransform) {
+  vec2 uv = (uvTransform * vec3(vUv, 1.0)).xy;
+  return texture(map, vec2(uv.x, 1.0 - uv.y)).rgb;
+}
+
+// SceneGeometry::perturbedNormal: glTF's (2c - 1)(scale, scale, 1) in the interpolated frame.
+vec3 shadingNormal() {
+  vec3 fallback = normalize(vNormal);
+  if (uHasNormalMap == 0) return fallback;
+  vec3 c = (2.0 * lookup(uNormalMap, uNormalUv) - 1.0) * vec3(uNormalScale, uNormalScale, 1.0);
+  vec3 bitangent = (vTangent.w < 0.0 ? -1.0 : 1.0) * cross(vNormal, vTangent.xyz);
+  vec3 p = c.x * vTangent.xyz + c.y * bitangent + c.z * vNormal;
+  return length(p) > 0.0 ? normalize(p) : fallback;
+}
+
 void main() {
   vec3 dir = normalize(vPosition - uEye);
-  vec3 shading = normalize(vNormal);
-  vec3 n = dot(shading, dir) > 0.0 ? -shading : shading;
+  vec3 shading = shadingNormal();
+  // With a normal map the triangle's side decides, as in the tracer: front faces are its winding's.
+  bool back = uHasNormalMap != 0 ? !gl_FrontFacing : dot(shading, dir) > 0.0;
+  vec3 n = back ? -shading : shading;
   // Only the side of the true surface matters below, so the sign of this normal does not.
   vec3 geometric = cross(dFdx(vPosition), dFdy(vPosition));
   vec3 toViewer = -dir;
   float viewerSide = dot(geometric, toViewer);
 
-  // The tracer's texel centres put v = 1 at row 0, the first row uploaded (t = 0).
-  vec3 tex = uHasTexture != 0 ? texture(uTexture, vec2(vUv.x, 1.0 - vUv.y)).rgb : vec3(1.0);
+  vec3 tex = uHasTexture != 0 ? lookup(uTexture, uDiffuseUv) : vec3(1.0);
   vec3 kd = uKd * tex;
   vec3 colour = uAmbient * uKa * tex;
+  colour += uKe * (uHasEmissiveMap != 0 ? lookup(uEmissiveMap, uEmissiveUv) : vec3(1.0));
   for (int i = 0; i < uLightCount; ++i) {
     vec3 toLight;
     vec3 intensity = uLightIntensity[i];

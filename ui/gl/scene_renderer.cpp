@@ -17,15 +17,19 @@ struct Vertex {
   glm::vec3 position;
   glm::vec3 normal;
   glm::vec2 uv;
+  glm::vec4 tangent;  ///< Mesh::tangents, or zero (then no normal map reads it)
 };
 
 /// Interleaved vertices and indices. A mesh without normals is split into separate triangles with
 /// their face normal, which is what the tracer shades such a mesh with.
 void flatten(const Mesh& mesh, std::vector<Vertex>& vertices, std::vector<GLuint>& indices) {
   auto uv = [&](std::size_t i) { return mesh.uvs.empty() ? glm::vec2(0.0f) : mesh.uvs[i]; };
+  auto tangent = [&](std::size_t i) {
+    return mesh.tangents.empty() ? glm::vec4(0.0f) : mesh.tangents[i];
+  };
   if (!mesh.normals.empty()) {
     for (std::size_t i = 0; i < mesh.positions.size(); ++i)
-      vertices.push_back({mesh.positions[i], mesh.normals[i], uv(i)});
+      vertices.push_back({mesh.positions[i], mesh.normals[i], uv(i), tangent(i)});
     for (const glm::uvec3& t : mesh.triangles) indices.insert(indices.end(), {t.x, t.y, t.z});
     return;
   }
@@ -34,7 +38,7 @@ void flatten(const Mesh& mesh, std::vector<Vertex>& vertices, std::vector<GLuint
                                                   mesh.positions[t.z] - mesh.positions[t.x]));
     for (unsigned v : {t.x, t.y, t.z}) {
       indices.push_back(GLuint(vertices.size()));
-      vertices.push_back({mesh.positions[v], n, uv(v)});
+      vertices.push_back({mesh.positions[v], n, uv(v), tangent(v)});
     }
   }
 }
@@ -96,6 +100,7 @@ SceneRenderer::SceneRenderer(const Scene& scene)
     attribute(0, 3, offsetof(Vertex, position));
     attribute(1, 3, offsetof(Vertex, normal));
     attribute(2, 2, offsetof(Vertex, uv));
+    attribute(3, 4, offsetof(Vertex, tangent));
     meshes_.push_back(g);
   }
   glBindVertexArray(0);
@@ -134,10 +139,20 @@ void SceneRenderer::setMaterial(const Material& m) const {
   glUniform3fv(program_.uniform("uKd"), 1, glm::value_ptr(m.kd));
   glUniform3fv(program_.uniform("uKs"), 1, glm::value_ptr(m.ks));
   glUniform1f(program_.uniform("uShininess"), m.shininess);
-  const bool textured = m.diffuseTexture >= 0 && std::size_t(m.diffuseTexture) < textures_.size();
-  glUniform1i(program_.uniform("uHasTexture"), textured ? 1 : 0);
-  glActiveTexture(GL_TEXTURE0);
-  glBindTexture(GL_TEXTURE_2D, textured ? textures_[std::size_t(m.diffuseTexture)] : 0);
+  glUniform3fv(program_.uniform("uKe"), 1, glm::value_ptr(m.ke));
+  glUniform1f(program_.uniform("uNormalScale"), m.normalScale);
+  bindMap(m.diffuseTexture, m.diffuseUvTransform, 0, "uHasTexture", "uDiffuseUv");
+  bindMap(m.normalTexture, m.normalUvTransform, 1, "uHasNormalMap", "uNormalUv");
+  bindMap(m.emissiveTexture, m.emissiveUvTransform, 2, "uHasEmissiveMap", "uEmissiveUv");
+}
+
+void SceneRenderer::bindMap(int texture, const glm::mat3& uvTransform, int unit, const char* has,
+                            const char* transform) const {
+  const bool mapped = texture >= 0 && std::size_t(texture) < textures_.size();
+  glUniform1i(program_.uniform(has), mapped ? 1 : 0);
+  glUniformMatrix3fv(program_.uniform(transform), 1, GL_FALSE, glm::value_ptr(uvTransform));
+  glActiveTexture(GLenum(GL_TEXTURE0 + unit));
+  glBindTexture(GL_TEXTURE_2D, mapped ? textures_[std::size_t(texture)] : 0);
 }
 
 void SceneRenderer::draw(const Scene& scene, const ShadingParams& params,
@@ -162,6 +177,8 @@ void SceneRenderer::draw(const Scene& scene, const ShadingParams& params,
   glUniform3fv(program_.uniform("uEye"), 1, glm::value_ptr(camera.position));
   glUniform3fv(program_.uniform("uAmbient"), 1, glm::value_ptr(params.ambient));
   glUniform1i(program_.uniform("uTexture"), 0);
+  glUniform1i(program_.uniform("uNormalMap"), 1);
+  glUniform1i(program_.uniform("uEmissiveMap"), 2);
   setLights(params);
   for (const GpuMesh& g : meshes_) {
     const std::size_t mi = std::size_t(std::clamp(g.material, 0, int(params.materials.size()) - 1));

@@ -39,6 +39,10 @@ class SceneRenderer {
   };
   void setLights(const ShadingParams& params) const;
   void setMaterial(const Material& m) const;
+  /// Binds Scene::textures[texture] (none for -1) to texture unit `unit` and sets the shader's
+  /// uniforms `has` and `transform` for it.
+  void bindMap(int texture, const glm::mat3& uvTransform, int unit, const char* has,
+               const char* transform) const;
 
   GlProgram program_;
   SkyPass sky_;
