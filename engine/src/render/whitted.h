@@ -2,9 +2,10 @@
 // CACM 23(6), 1980. Per channel
 //   I = I_a·k_a + Σ_i S_i·I_i·[k_d·max(0, N·L) + k_s·max(0, R·V)^shininess] + k_r·I_r + k_t·I_t
 // with Phong's specular term (R = L reflected about N), hard shadows S_i ∈ {0, 1} from one shadow
-// ray per light, and recursive mirror reflection and Snell refraction up to a maximum depth.
-// The terms of one hit are in render/shading.h; this integrator traces the rays they ask for
-// depth first, one accelerator query per ray.
+// ray per light, and recursive mirror reflection and Snell refraction up to a maximum depth; plus
+// the material's emission k_e, which is seen but lights nothing (only lights do). The terms of one
+// hit are in render/shading.h; this integrator traces the rays they ask for depth first, one
+// accelerator query per ray.
 //
 // Simplifications, on purpose: every surface blocks shadow rays, glass included (no caustics or
 // coloured shadows); k_r and k_t are constant weights, not Fresnel terms; on total internal
