@@ -145,6 +145,11 @@ bool drawMaterials(PanelModel& m) {
   edited |= ImGui::DragFloat("shininess", &mat.shininess, 0.5f, 0.0f, 10000.0f);
   edited |= colour("kr", mat.kr) | colour("kt", mat.kt);
   edited |= ImGui::DragFloat("ior", &mat.ior, 0.005f, 0.05f, 5.0f);
+  edited |= colour("ke (emission)", mat.ke);
+  // Scale 0 flattens the map (the normal as without it); negative values invert the bumps.
+  if (mat.normalTexture >= 0)
+    edited |= ImGui::DragFloat("normal map scale", &mat.normalScale, 0.01f, -4.0f, 4.0f);
+  mat.ke = glm::max(mat.ke, 0.0f);
   mat.shininess = std::max(mat.shininess, 0.0f);
   mat.ior = std::max(mat.ior, 0.05f);
   mat.kr = glm::clamp(mat.kr, 0.0f, 1.0f);
