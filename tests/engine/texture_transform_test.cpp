@@ -168,5 +168,47 @@ TEST(TextureTransform, ANormalTextureNamingAMissingFileIsRefusedNamingIt) {
   testing::expectInputError(file, {"gone.png"});
 }
 
+/// A triangle with POSITION, TEXCOORD_0 and TANGENT `t` at every vertex, at a node with `node`.
+std::string tangentGltf(const ScratchDir& dir, glm::vec4 t, const std::string& node) {
+  const float data[] = {0, 0,   0,   1,   0,   0,   0,   1,   0,   0,   0,   1,   0,  0,
+                        1, t.x, t.y, t.z, t.w, t.x, t.y, t.z, t.w, t.x, t.y, t.z, t.w};
+  std::string bytes(sizeof data, '\0');
+  std::memcpy(bytes.data(), data, sizeof data);
+  dir.write("tan.bin", bytes);
+  return R"({"asset": {"version": "2.0"}, "scene": 0, "scenes": [{"nodes": [0]}],
+    "nodes": [{"mesh": 0)" +
+         node + R"(}],
+    "meshes": [{"primitives": [{"attributes": {"POSITION": 0, "TEXCOORD_0": 1, "TANGENT": 2},
+                                "material": 0}]}],
+    "materials": [{"normalTexture": {"index": 0}}],
+    "textures": [{"source": 0}], "images": [{"uri": "a.png"}],
+    "buffers": [{"byteLength": 108, "uri": "tan.bin"}],
+    "bufferViews": [{"buffer": 0, "byteOffset": 0, "byteLength": 36},
+                    {"buffer": 0, "byteOffset": 36, "byteLength": 24},
+                    {"buffer": 0, "byteOffset": 60, "byteLength": 48}],
+    "accessors": [{"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3"},
+                  {"bufferView": 1, "componentType": 5126, "count": 3, "type": "VEC2"},
+                  {"bufferView": 2, "componentType": 5126, "count": 3, "type": "VEC4"}]})";
+}
+
+TEST(TextureTransform, GltfTangentsAreKeptAndAMirroringNodeFlipsTheirHandedness) {
+  ScratchDir dir;
+  writeFixtures(dir);
+  const glm::vec4 t(0.0f, 1.0f, 0.0f, -1.0f);  // not what uvs would give: +u runs along +x
+  const Scene plain = loadScene(dir.write("t.gltf", tangentGltf(dir, t, "")));
+  ASSERT_EQ(plain.meshes.at(0).tangents.size(), 3u);
+  for (const glm::vec4& got : plain.meshes[0].tangents) EXPECT_EQ(got, t) << "kept as written";
+  const Scene mirrored =
+      loadScene(dir.write("m.gltf", tangentGltf(dir, t, R"(, "scale": [-1, 1, 1])")));
+  for (const glm::vec4& got : mirrored.meshes.at(0).tangents)
+    EXPECT_EQ(got, glm::vec4(0.0f, 1.0f, 0.0f, 1.0f)) << "w flipped by the mirror";
+  const Scene zero = loadScene(dir.write("z.gltf", tangentGltf(dir, glm::vec4(0.0f), "")));
+  ASSERT_EQ(zero.loadStats.warnings.size(), 1u);
+  EXPECT_NE(zero.loadStats.warnings[0].find("TANGENT"), std::string::npos)
+      << zero.loadStats.warnings[0];
+  for (const glm::vec4& got : zero.meshes.at(0).tangents)  // computed from uvs: +u along +x
+    EXPECT_NEAR(glm::distance(glm::vec3(got), glm::vec3(1, 0, 0)), 0.0f, 1e-6f);
+}
+
 }  // namespace
 }  // namespace kdtrace
