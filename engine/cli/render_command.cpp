@@ -13,6 +13,7 @@
 #include "kdtrace/progressive.h"
 #include "kdtrace/render.h"
 #include "kdtrace/scene_loader.h"
+#include "kdtrace/setting_names.h"
 #include "load_warnings.h"
 #include "progress.h"
 #include "scene_options.h"
@@ -62,8 +63,9 @@ void checkImageMemory(int width, int height, bool aovs, bool exr) {
 }
 
 void printSummary(const Scene& scene, const SceneGeometry& geometry, const RenderResult& result,
-                  int threads, float minWeight, const std::string& output) {
+                  int threads, const RenderSettings& settings, const std::string& output) {
   const RayCounts& r = result.rays;
+  const float minWeight = settings.minWeight;
   const std::string minWeightNote =
       minWeight > 0.0f ? ", or of path weight below " + std::to_string(minWeight) : "";
   std::fprintf(
@@ -72,7 +74,7 @@ void printSummary(const Scene& scene, const SceneGeometry& geometry, const Rende
       "triangles: %zu (%zu degenerate dropped at load)\n"
       "warnings:  %zu at load\n"
       "accel:     %s, built in %.3f s\n"
-      "render:    %dx%d, %.3f s on %d threads, %.2f Mrays/s\n"
+      "render:    %dx%d, %.3f s on %d threads, %.2f Mrays/s, %s integrator\n"
       "rays:      %llu primary, %llu shadow, %llu reflection, %llu refraction\n"
       "skipped:   %llu shadow, %llu reflection, %llu refraction (could not change the image%s)\n",
       scene.source.string().c_str(), geometry.triangleCount(),
@@ -80,8 +82,9 @@ void printSummary(const Scene& scene, const SceneGeometry& geometry, const Rende
       geometry.accelerator().name().c_str(), geometry.accelerator().buildSeconds(),
       result.image.width, result.image.height, result.seconds, threads,
       result.seconds > 0 ? double(r.total()) / result.seconds * 1e-6 : 0.0,
-      static_cast<unsigned long long>(r.primary), static_cast<unsigned long long>(r.shadow),
-      static_cast<unsigned long long>(r.reflection), static_cast<unsigned long long>(r.refraction),
+      integratorName(settings.integrator).c_str(), static_cast<unsigned long long>(r.primary),
+      static_cast<unsigned long long>(r.shadow), static_cast<unsigned long long>(r.reflection),
+      static_cast<unsigned long long>(r.refraction),
       static_cast<unsigned long long>(r.skipped.shadow),
       static_cast<unsigned long long>(r.skipped.reflection),
       static_cast<unsigned long long>(r.skipped.refraction), minWeightNote.c_str());
@@ -119,7 +122,7 @@ int runTimed(const RenderArgs& args, const Scene& scene, const SceneGeometry& ge
   }
   const int threads = settings.threads > 0 ? settings.threads
                                            : static_cast<int>(std::thread::hardware_concurrency());
-  printSummary(scene, geometry, timed.result, threads, settings.minWeight, args.output);
+  printSummary(scene, geometry, timed.result, threads, settings, args.output);
   std::fprintf(stderr, "samples:   %d per pixel%s of %d, in %d passes (--time-limit %g s)\n",
                timed.samplesDone, settings.aa == AaPattern::Adaptive ? " at most" : "",
                settings.spp, timed.passes, args.timeLimit);
@@ -174,7 +177,7 @@ int runRender(const RenderArgs& args) {
 
   const int threads = settings.threads > 0 ? settings.threads
                                            : static_cast<int>(std::thread::hardware_concurrency());
-  printSummary(scene, geometry, result, threads, settings.minWeight, out.string());
+  printSummary(scene, geometry, result, threads, settings, out.string());
   // A Ctrl-C that came after the last tile did not stop the (complete) image from being written.
   return interrupt.interrupted() ? kInterruptedExitCode : 0;
 }

@@ -39,6 +39,13 @@ void addRenderSettingsOptions(CLI::App& cmd, RenderSettings& s) {
                  "Skip reflection/refraction rays whose path weight (product of k_r, k_t) is below "
                  "this in every channel, in [0, 1]; 0 is exact")
       ->capture_default_str();
+  cmd.add_option(
+         "--integrator", s.integrator,
+         "How rays are traced: wavefront (generation by generation, in batches through the "
+         "accelerator's streams and packets) or recursive (depth first, one ray at a time); "
+         "the same image either way")
+      ->transform(CLI::CheckedTransformer(integratorNames(), CLI::ignore_case))
+      ->default_str(integratorName(RenderSettings{}.integrator));
 }
 
 GivenSettings givenSettings(const CLI::App& cmd) {

@@ -75,6 +75,7 @@ TEST(CliBadInput, AbsurdOptionsAreNamed) {
   expectRefused(dir, "render " + mesh + " --min-weight -0.5", "--min-weight");
   expectRefused(dir, "render " + mesh + " --min-weight nan", "--min-weight");
   expectRefused(dir, "render " + mesh + " --min-weight 1.5", "--min-weight");
+  expectRefused(dir, "render " + mesh + " --integrator breadth-first", "integrator");
 }
 
 TEST(CliBadInput, UnknownOutputFormatIsNamed) {

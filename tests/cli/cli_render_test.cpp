@@ -6,6 +6,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <random>
 #include <string>
 #include <vector>
@@ -48,6 +49,30 @@ TEST(CliRender, SceneRenderHintsApplyUnlessTheCommandLineSetsThem) {
   const CliResult given = runCli("render " + scene.string() + " --spp 2 -o " + out.string());
   ASSERT_EQ(given.exitCode, 0) << given.output;
   EXPECT_EQ(primaryRays(given.output), 16 * 8 * 2) << given.output;
+}
+
+std::string fileBytes(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+TEST(CliRender, BothIntegratorsWriteTheSamePngAndAreNamedInTheSummary) {
+  TempDir dir("integrators");
+  std::string png[2];
+  const char* const names[2] = {"wavefront", "recursive"};
+  for (int i = 0; i < 2; ++i) {
+    const auto out = dir.path() / (std::string(names[i]) + ".png");
+    const CliResult r = runCli("render --width 64 --height 48 --spp 2 --integrator " +
+                               std::string(names[i]) + " -o " + out.string());
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    EXPECT_NE(r.output.find(std::string(names[i]) + " integrator"), std::string::npos) << r.output;
+    png[i] = fileBytes(out);
+  }
+  EXPECT_FALSE(png[0].empty());
+  EXPECT_TRUE(png[0] == png[1]) << "the wavefront and the recursive PNGs differ";
+  const CliResult byDefault =
+      runCli("render --width 8 --height 6 -o " + (dir.path() / "default.png").string());
+  EXPECT_NE(byDefault.output.find("wavefront integrator"), std::string::npos) << byDefault.output;
 }
 
 TEST(CliRender, ExrWithAovsIsWritten) {

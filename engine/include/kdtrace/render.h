@@ -26,6 +26,11 @@ enum class AaPattern { Grid, Jitter, Random, LowDiscrepancy, Adaptive };
 /// weights, so pixels stay independent of each other (and of threads).
 enum class PixelFilter { Box, Tent };
 
+/// How a tile's rays are traced: Wavefront, generation by generation through the accelerator's
+/// batch queries (render/wavefront.h); Recursive, depth first one ray at a time (render/whitted.h).
+/// Both give the same image, bit for bit, and the same ray counts.
+enum class Integrator { Wavefront, Recursive };
+
 struct TileRect {
   int x0, y0, x1, y1;  ///< half-open pixel rectangle
   bool empty() const { return x1 <= x0 || y1 <= y0; }
@@ -60,6 +65,7 @@ struct RenderSettings {
   /// adds nothing, secondary rays of path weight zero). The image is the same either way; the
   /// comparison is what shows it.
   bool skipZeroContribution = true;
+  Integrator integrator = Integrator::Wavefront;
 };
 
 /// Rays the integrator decided not to trace: those whose contribution is exactly zero, and with

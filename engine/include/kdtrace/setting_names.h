@@ -24,4 +24,17 @@ inline const std::map<std::string, PixelFilter>& pixelFilterNames() {
   return names;
 }
 
+inline const std::map<std::string, Integrator>& integratorNames() {
+  static const std::map<std::string, Integrator> names{{"wavefront", Integrator::Wavefront},
+                                                       {"recursive", Integrator::Recursive}};
+  return names;
+}
+
+/// The name integratorNames() gives `integrator`.
+inline std::string integratorName(Integrator integrator) {
+  for (const auto& [name, value] : integratorNames())
+    if (value == integrator) return name;
+  return "unknown";
+}
+
 }  // namespace kdtrace

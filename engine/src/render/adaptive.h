@@ -14,6 +14,7 @@
 #include <glm/glm.hpp>
 
 #include "kdtrace/render.h"
+#include "render/sample_tracer.h"
 
 namespace kdtrace {
 
@@ -44,61 +45,83 @@ enum class Refinement {
 Refinement refinement(const std::vector<FirstPass>& block, int cols, int rows, int cx, int cy,
                       int firstSamples, float threshold);
 
-/// The first `first` samples of every pixel of [x0, x1) × [y0, y1), row-major; false if cancelled.
-template <typename SampleFn, typename CancelFn>
-bool firstPass(int x0, int y0, int x1, int y1, int first, SampleFn&& sample, CancelFn&& cancelled,
+/// Adds sample value c to a pixel's running sum and range.
+inline void addSample(FirstPass& f, const glm::vec3& c) {
+  f.sum += c;
+  f.lo = glm::min(f.lo, c);
+  f.hi = glm::max(f.hi, c);
+}
+
+/// The first `first` samples of every pixel of [x0, x1) × [y0, y1), row-major, traced as one list
+/// by `traceAll(list)` (false: cancelled, and so is this); each pixel's in sample order.
+template <typename TraceAllFn>
+bool firstPass(int x0, int y0, int x1, int y1, int first, TraceAllFn&& traceAll, SampleList& list,
                std::vector<FirstPass>& block) {
   block.assign(std::size_t(x1 - x0) * std::size_t(y1 - y0), FirstPass{});
-  for (int y = y0; y < y1; ++y) {
-    if (cancelled()) return false;
-    for (int x = x0; x < x1; ++x) {
-      FirstPass& f = block[std::size_t(y - y0) * (x1 - x0) + (x - x0)];
-      for (int s = 0; s < first; ++s) {
-        const glm::vec3 c = sample(x, y, s);
-        f.sum += c;
-        f.lo = glm::min(f.lo, c);
-        f.hi = glm::max(f.hi, c);
-      }
-    }
+  list.clear();
+  for (int y = y0; y < y1; ++y)
+    for (int x = x0; x < x1; ++x)
+      for (int s = 0; s < first; ++s) list.add(x, y, s);
+  if (!traceAll(list)) return false;
+  for (std::size_t i = 0; i < list.samples.size(); ++i) {
+    const PixelSample& p = list.samples[i];
+    addSample(block[std::size_t(p.y - y0) * (x1 - x0) + (p.x - x0)], list.radiance[i]);
   }
   return true;
 }
 
-/// Renders the pixels of `tile` adaptively into `image`. `sample(x, y, s)` traces sample s of pixel
-/// (x, y). The first pass also covers a one-pixel apron around the tile (inside the image), so the
-/// decision for a pixel never depends on the tiling: images are identical for any tile size or
-/// thread count, while the apron's first samples are traced once per tile that borders them.
-/// Returns false if `cancelled()` stopped it.
-template <typename SampleFn, typename CancelFn>
+/// Renders the pixels of `tile` adaptively into `image`. `traceAll(list)` traces a SampleList
+/// (false: cancelled). The first pass also covers a one-pixel apron around the tile (inside the
+/// image), so the decision for a pixel never depends on the tiling: images are identical for any
+/// tile size or thread count, while the apron's first samples are traced once per tile that
+/// borders them. The samples go in three lists, the first samples of the block, the probe samples,
+/// the remaining ones of the pixels refined in full, so that each list is traced in batches; a
+/// pixel's samples are still added in sample order. Returns false if cancelled.
+template <typename TraceAllFn>
 bool adaptiveTile(const TileRect& tile, int width, int height, const RenderSettings& settings,
-                  SampleFn&& sample, CancelFn&& cancelled, Image& image) {
+                  TraceAllFn&& traceAll, SampleList& list, Image& image) {
   const int first = std::min(settings.spp, kAdaptiveFirstSamples);
   const int x0 = std::max(0, tile.x0 - 1), y0 = std::max(0, tile.y0 - 1);
   const int x1 = std::min(width, tile.x1 + 1), y1 = std::min(height, tile.y1 + 1);
   std::vector<FirstPass> block;
-  if (!firstPass(x0, y0, x1, y1, first, sample, cancelled, block)) return false;
-  for (int y = tile.y0; y < tile.y1; ++y) {
-    if (cancelled()) return false;
+  if (!firstPass(x0, y0, x1, y1, first, traceAll, list, block)) return false;
+  const auto at = [&](int x, int y) -> FirstPass& {
+    return block[std::size_t(y - y0) * (x1 - x0) + (x - x0)];
+  };
+  // Which pixels of the tile need more: decided on the first pass alone, before any is refined.
+  const int tw = tile.x1 - tile.x0;
+  std::vector<Refinement> r(std::size_t(tw) * std::size_t(tile.y1 - tile.y0), Refinement::None);
+  const int probe = std::min(settings.spp, 2 * first);
+  list.clear();
+  for (int y = tile.y0; y < tile.y1; ++y)
     for (int x = tile.x0; x < tile.x1; ++x) {
-      FirstPass f = block[std::size_t(y - y0) * (x1 - x0) + (x - x0)];
-      int n = first;
-      Refinement r = first < settings.spp ? refinement(block, x1 - x0, y1 - y0, x - x0, y - y0,
-                                                       first, settings.aaThreshold)
-                                          : Refinement::None;
-      if (r == Refinement::Probe) {
-        for (const int probe = std::min(settings.spp, 2 * first); n < probe; ++n) {
-          const glm::vec3 c = sample(x, y, n);
-          f.sum += c;
-          f.lo = glm::min(f.lo, c);
-          f.hi = glm::max(f.hi, c);
-        }
-        if (samplesDisagree(f.lo, f.hi, settings.aaThreshold)) r = Refinement::Full;
-      }
-      if (r == Refinement::Full)
-        for (; n < settings.spp; ++n) f.sum += sample(x, y, n);
-      image.at(x, y) = f.sum / float(n);  // box filter
+      Refinement& ri = r[std::size_t(y - tile.y0) * tw + (x - tile.x0)];
+      if (first < settings.spp)
+        ri = refinement(block, x1 - x0, y1 - y0, x - x0, y - y0, first, settings.aaThreshold);
+      for (int n = first; ri == Refinement::Probe && n < probe; ++n) list.add(x, y, n);
     }
-  }
+  if (!traceAll(list)) return false;
+  for (std::size_t i = 0; i < list.samples.size(); ++i)
+    addSample(at(list.samples[i].x, list.samples[i].y), list.radiance[i]);
+  list.clear();
+  for (int y = tile.y0; y < tile.y1; ++y)
+    for (int x = tile.x0; x < tile.x1; ++x) {
+      Refinement& ri = r[std::size_t(y - tile.y0) * tw + (x - tile.x0)];
+      const bool probed = ri == Refinement::Probe;
+      if (probed && samplesDisagree(at(x, y).lo, at(x, y).hi, settings.aaThreshold))
+        ri = Refinement::Full;
+      const int from = probed ? probe : first;
+      for (int n = from; ri == Refinement::Full && n < settings.spp; ++n) list.add(x, y, n);
+    }
+  if (!traceAll(list)) return false;
+  for (std::size_t i = 0; i < list.samples.size(); ++i)
+    at(list.samples[i].x, list.samples[i].y).sum += list.radiance[i];
+  for (int y = tile.y0; y < tile.y1; ++y)
+    for (int x = tile.x0; x < tile.x1; ++x) {
+      const Refinement ri = r[std::size_t(y - tile.y0) * tw + (x - tile.x0)];
+      const int n = ri == Refinement::Full ? settings.spp : ri == Refinement::Probe ? probe : first;
+      image.at(x, y) = at(x, y).sum / float(n);  // box filter
+    }
   return true;
 }
 

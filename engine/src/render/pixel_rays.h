@@ -13,14 +13,21 @@
 
 namespace kdtrace {
 
-/// Sample s of pixel (x, y): its position from (seed, pixel, s) alone (docs/sampling.md).
+/// The camera ray of sample s of pixel (x, y): its position from (seed, pixel, s) alone
+/// (docs/sampling.md).
+inline kdt::Ray pixelSampleRay(const RenderSettings& settings, const CameraFrame& frame, int x,
+                               int y, int s) {
+  glm::vec2 o = pixelSample(settings.aa, settings.spp, settings.seed, x, y, s);
+  if (settings.filter == PixelFilter::Tent) o = tentWarp(o);
+  return cameraRay(frame, float(x) + o.x, float(y) + o.y);
+}
+
+/// Sample s of pixel (x, y) traced depth first.
 inline glm::vec3 tracePixelSample(const RenderSettings& settings, const CameraFrame& frame,
                                   const WhittedIntegrator& integrator, int x, int y, int s,
                                   RayCounts& counts) {
-  glm::vec2 o = pixelSample(settings.aa, settings.spp, settings.seed, x, y, s);
-  if (settings.filter == PixelFilter::Tent) o = tentWarp(o);
   ++counts.primary;
-  return integrator.trace(cameraRay(frame, float(x) + o.x, float(y) + o.y), 0, counts);
+  return integrator.trace(pixelSampleRay(settings, frame, x, y, s), 0, counts);
 }
 
 /// Depth, triangle id and shading normal of the pixel-centre ray, into `image`.

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <functional>
 #include <limits>
 #include <utility>
 #include <vector>
@@ -9,10 +10,10 @@
 #include "render/adaptive.h"
 #include "render/camera_rays.h"
 #include "render/pixel_rays.h"
+#include "render/sample_tracer.h"
 #include "render/sampler.h"
 #include "render/thread_pool.h"
 #include "render/tiling.h"
-#include "render/whitted.h"
 
 namespace kdtrace {
 namespace {
@@ -32,6 +33,12 @@ TileRect expanded(const TileRect& r, int width, int height) {
           std::min(height, r.y1 + 1)};
 }
 
+/// A worker's reusable buffers.
+struct WorkerBuffers {
+  SampleList list;
+  SampleBuffers tracer;
+};
+
 bool inside(const TileRect& r, int x, int y) {
   return x >= r.x0 && x < r.x1 && y >= r.y0 && y < r.y1;
 }
@@ -44,8 +51,9 @@ struct ProgressiveRender::Impl {
   RenderSettings settings;
   int width, height;
   CameraFrame frame;
-  WhittedIntegrator integrator;
-  TileRect region;  ///< the crop, or the whole image
+  SampleTracer tracer;
+  std::vector<WorkerBuffers> buffers;  ///< per worker, kept between passes
+  TileRect region;                     ///< the crop, or the whole image
   TileGrid grid;
   std::vector<glm::vec3> sum, nextSum;
   std::vector<FirstPass> first;  ///< adaptive: the first samples of region and apron
@@ -62,7 +70,7 @@ struct ProgressiveRender::Impl {
         width(w),
         height(h),
         frame(makeCameraFrame(g.toLocal(s.camera), w, h)),
-        integrator(s, g, rs.maxDepth, {rs.skipZeroContribution, rs.minWeight}),
+        tracer(s, g, settings, frame),
         region(rs.crop.empty() ? TileRect{0, 0, w, h} : rs.crop),
         grid(makeTileGrid(w, h, rs.tileSize)) {}
 
@@ -70,37 +78,37 @@ struct ProgressiveRender::Impl {
   bool isAdaptive() const { return settings.aa == AaPattern::Adaptive; }
   int firstSamples() const { return std::min(settings.spp, kAdaptiveFirstSamples); }
 
-  /// Exactly what render() traces for sample s of pixel (x, y).
-  glm::vec3 sample(int x, int y, int s, RayCounts& counts) const {
-    return tracePixelSample(settings, frame, integrator, x, y, s, counts);
-  }
-
   void aovs(int x, int y, RayCounts& counts) {
     tracePixelAovs(frame, geometry, image, x, y, counts);
   }
 
-  /// Samples [a, b) of the pixels of `r` added to the previous sums.
-  template <typename Cancelled>
-  bool uniformTile(const TileRect& r, int a, int b, Cancelled&& cancelled, RayCounts& counts) {
-    for (int y = r.y0; y < r.y1; ++y) {
-      if (cancelled()) return false;
-      for (int x = r.x0; x < r.x1; ++x) {
-        const std::size_t i = index(x, y);
-        glm::vec3 s = a == 0 ? glm::vec3(0.0f) : sum[i];
-        for (int k = a; k < b; ++k) s += sample(x, y, k, counts);
-        nextSum[i] = s;
-        if (a == 0 && settings.aovs) aovs(x, y, counts);
-      }
+  /// Samples [a, b) of the pixels of `r` added to the previous sums, pixel-major as render()
+  /// traces them.
+  template <typename TraceAll>
+  bool uniformTile(const TileRect& r, int a, int b, TraceAll&& traceAll, SampleList& list,
+                   RayCounts& counts) {
+    list.clear();
+    for (int y = r.y0; y < r.y1; ++y)
+      for (int x = r.x0; x < r.x1; ++x)
+        for (int k = a; k < b; ++k) list.add(x, y, k);
+    if (!traceAll(list)) return false;
+    for (std::size_t i = 0; i < list.samples.size(); i += std::size_t(b - a)) {
+      const std::size_t p = index(list.samples[i].x, list.samples[i].y);
+      glm::vec3 s = a == 0 ? glm::vec3(0.0f) : sum[p];
+      for (int k = 0; k < b - a; ++k) s += list.radiance[i + std::size_t(k)];
+      nextSum[p] = s;
     }
+    for (int y = r.y0; y < r.y1 && a == 0 && settings.aovs; ++y)
+      for (int x = r.x0; x < r.x1; ++x) aovs(x, y, counts);
     return true;
   }
 
   /// The adaptive first pass over `r` (a tile of the region grown by its apron).
-  template <typename Cancelled>
-  bool adaptiveFirstTile(const TileRect& r, Cancelled&& cancelled, RayCounts& counts) {
-    const auto trace = [&](int x, int y, int s) { return sample(x, y, s, counts); };
+  template <typename TraceAll>
+  bool adaptiveFirstTile(const TileRect& r, TraceAll&& traceAll, SampleList& list,
+                         RayCounts& counts) {
     std::vector<FirstPass> block;
-    if (!firstPass(r.x0, r.y0, r.x1, r.y1, firstSamples(), trace, cancelled, block)) return false;
+    if (!firstPass(r.x0, r.y0, r.x1, r.y1, firstSamples(), traceAll, list, block)) return false;
     for (int y = r.y0; y < r.y1; ++y)
       for (int x = r.x0; x < r.x1; ++x) {
         const std::size_t i = index(x, y);
@@ -114,40 +122,59 @@ struct ProgressiveRender::Impl {
     return true;
   }
 
-  /// Mitchell's refinement of one pixel continued up to sample index b, as adaptiveTile() does it.
-  void adaptivePixel(int x, int y, int b, RayCounts& counts) {
-    const std::size_t i = index(x, y);
-    AdaptivePixel p = adaptive[i];
-    glm::vec3 s = sum[i];
-    const int probe = std::min(settings.spp, 2 * firstSamples());
-    if (p.pending) {
-      p.pending = false;
-      p.refinement = firstSamples() < settings.spp
-                         ? kdtrace::refinement(first, width, height, x, y, firstSamples(),
-                                               settings.aaThreshold)
-                         : Refinement::None;
-    }
-    while (p.refinement == Refinement::Probe && !p.decided && p.n < std::min(b, probe)) {
-      const glm::vec3 c = sample(x, y, p.n++, counts);
-      s += c;
-      p.lo = glm::min(p.lo, c);
-      p.hi = glm::max(p.hi, c);
-      if (p.n == probe) {
-        p.decided = true;
-        if (samplesDisagree(p.lo, p.hi, settings.aaThreshold)) p.refinement = Refinement::Full;
-      }
-    }
-    if (p.refinement == Refinement::Full)
-      for (; p.n < b; ++p.n) s += sample(x, y, p.n, counts);
-    nextSum[i] = s;
-    nextAdaptive[i] = p;
+  /// Adds sample value c to pixel i's next sum and range.
+  void addSample(std::size_t i, const glm::vec3& c) {
+    AdaptivePixel& p = nextAdaptive[i];
+    nextSum[i] += c;
+    p.lo = glm::min(p.lo, c);
+    p.hi = glm::max(p.hi, c);
+    ++p.n;
   }
 
-  template <typename Cancelled>
-  bool adaptiveTile(const TileRect& r, int b, Cancelled&& cancelled, RayCounts& counts) {
-    for (int y = r.y0; y < r.y1; ++y) {
-      if (cancelled()) return false;
-      for (int x = r.x0; x < r.x1; ++x) adaptivePixel(x, y, b, counts);
+  /// Mitchell's refinement of the pixels of `r` continued up to sample index b, as adaptiveTile()
+  /// does it: the probe samples of the undecided Probe pixels as one list, then (once their test
+  /// has chosen) the samples of the Full pixels as another. Each pixel's in sample order.
+  template <typename TraceAll>
+  bool adaptiveTile(const TileRect& r, int b, TraceAll&& traceAll, SampleList& list) {
+    const int probe = std::min(settings.spp, 2 * firstSamples());
+    list.clear();
+    for (int y = r.y0; y < r.y1; ++y)
+      for (int x = r.x0; x < r.x1; ++x) {
+        const std::size_t i = index(x, y);
+        AdaptivePixel p = adaptive[i];
+        if (p.pending) {
+          p.pending = false;
+          p.refinement = firstSamples() < settings.spp
+                             ? kdtrace::refinement(first, width, height, x, y, firstSamples(),
+                                                   settings.aaThreshold)
+                             : Refinement::None;
+        }
+        nextSum[i] = sum[i];
+        nextAdaptive[i] = p;
+        if (p.refinement != Refinement::Probe || p.decided) continue;
+        for (int n = p.n; n < std::min(b, probe); ++n) list.add(x, y, n);
+      }
+    if (!traceAll(list)) return false;
+    for (std::size_t k = 0; k < list.samples.size(); ++k) {
+      const std::size_t i = index(list.samples[k].x, list.samples[k].y);
+      addSample(i, list.radiance[k]);
+      AdaptivePixel& p = nextAdaptive[i];
+      if (p.n != probe) continue;
+      p.decided = true;
+      if (samplesDisagree(p.lo, p.hi, settings.aaThreshold)) p.refinement = Refinement::Full;
+    }
+    list.clear();
+    for (int y = r.y0; y < r.y1; ++y)
+      for (int x = r.x0; x < r.x1; ++x) {
+        const AdaptivePixel& p = nextAdaptive[index(x, y)];
+        if (p.refinement != Refinement::Full) continue;
+        for (int n = p.n; n < b; ++n) list.add(x, y, n);
+      }
+    if (!traceAll(list)) return false;
+    for (std::size_t k = 0; k < list.samples.size(); ++k) {
+      const std::size_t i = index(list.samples[k].x, list.samples[k].y);
+      nextSum[i] += list.radiance[k];
+      ++nextAdaptive[i].n;
     }
     return true;
   }
@@ -188,12 +215,18 @@ PassResult ProgressiveRender::Impl::run(int samples, const RenderControl& contro
       stop.store(true);
     return stop.load();
   };
+  buffers.resize(std::size_t(threads));
+  const std::function<bool()> stopping = cancelled;
   const bool complete = runPool(tileCount, threads, &stop, [&](int tile, int worker) {
     RayCounts counts;
     const TileRect& r = tiles[std::size_t(tile)];
-    const bool ok = adaptiveFirst  ? adaptiveFirstTile(r, cancelled, counts)
-                    : isAdaptive() ? adaptiveTile(r, b, cancelled, counts)
-                                   : uniformTile(r, a, b, cancelled, counts);
+    WorkerBuffers& mine = buffers[std::size_t(worker)];
+    const auto traceAll = [&](SampleList& list) {
+      return tracer.trace(list, counts, mine.tracer, stopping);
+    };
+    const bool ok = adaptiveFirst  ? adaptiveFirstTile(r, traceAll, mine.list, counts)
+                    : isAdaptive() ? adaptiveTile(r, b, traceAll, mine.list)
+                                   : uniformTile(r, a, b, traceAll, mine.list, counts);
     perThread[std::size_t(worker)] += counts;
     if (!ok) return;
     const int finished = tilesDone.fetch_add(1) + 1;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <string>
 
@@ -10,57 +11,60 @@
 #include "render/adaptive.h"
 #include "render/camera_rays.h"
 #include "render/pixel_rays.h"
+#include "render/sample_tracer.h"
 #include "render/sampler.h"
 #include "render/thread_pool.h"
 #include "render/tiling.h"
-#include "render/whitted.h"
 
 namespace kdtrace {
 namespace {
 
+/// A worker's reusable buffers.
+struct WorkerBuffers {
+  SampleList list;
+  SampleBuffers tracer;
+};
+
 /// Everything a worker needs to render one tile.
 struct TileRenderer {
-  const Scene& scene;
   const SceneGeometry& geometry;
   const RenderSettings& settings;
   const CameraFrame& frame;
-  const WhittedIntegrator& integrator;
+  const SampleTracer& tracer;
   const RenderControl& control;
   Image& image;
 
   bool cancelled() const { return control.cancel && control.cancel->load(); }
 
-  glm::vec3 sample(int x, int y, int s, RayCounts& counts) const {
-    return tracePixelSample(settings, frame, integrator, x, y, s, counts);
-  }
-
-  glm::vec3 pixel(int x, int y, RayCounts& counts) const {
-    glm::vec3 sum(0.0f);
-    for (int s = 0; s < settings.spp; ++s) sum += sample(x, y, s, counts);
-    return sum / float(settings.spp);  // box filter
-  }
-
   void aovs(int x, int y, RayCounts& counts) const {
     tracePixelAovs(frame, geometry, image, x, y, counts);
   }
 
-  void tile(const TileRect& r, RayCounts& counts) const {
+  void tile(const TileRect& r, RayCounts& counts, WorkerBuffers& buffers) const {
+    const std::function<bool()> stop = [&] { return cancelled(); };
+    const auto traceAll = [&](SampleList& list) {
+      return tracer.trace(list, counts, buffers.tracer, stop);
+    };
     if (settings.aa == AaPattern::Adaptive) {
-      const auto trace = [&](int x, int y, int s) { return sample(x, y, s, counts); };
-      if (!adaptiveTile(
-              r, image.width, image.height, settings, trace, [&] { return cancelled(); }, image))
+      if (!adaptiveTile(r, image.width, image.height, settings, traceAll, buffers.list, image))
         return;
-      for (int y = r.y0; y < r.y1 && settings.aovs; ++y)
-        for (int x = r.x0; x < r.x1; ++x) aovs(x, y, counts);
-      return;
-    }
-    for (int y = r.y0; y < r.y1; ++y) {
-      if (cancelled()) return;
-      for (int x = r.x0; x < r.x1; ++x) {
-        image.at(x, y) = pixel(x, y, counts);
-        if (settings.aovs) aovs(x, y, counts);
+    } else {
+      // Pixel-major, a pixel's samples consecutive: four samples of a pixel, or with one sample
+      // four neighbouring pixels, form a packet.
+      SampleList& list = buffers.list;
+      list.clear();
+      for (int y = r.y0; y < r.y1; ++y)
+        for (int x = r.x0; x < r.x1; ++x)
+          for (int s = 0; s < settings.spp; ++s) list.add(x, y, s);
+      if (!traceAll(list)) return;
+      for (std::size_t i = 0; i < list.samples.size(); i += std::size_t(settings.spp)) {
+        glm::vec3 sum(0.0f);
+        for (int s = 0; s < settings.spp; ++s) sum += list.radiance[i + std::size_t(s)];
+        image.at(list.samples[i].x, list.samples[i].y) = sum / float(settings.spp);  // box filter
       }
     }
+    for (int y = r.y0; y < r.y1 && settings.aovs; ++y)
+      for (int x = r.x0; x < r.x1; ++x) aovs(x, y, counts);
   }
 };
 
@@ -95,17 +99,17 @@ RenderResult render(const Scene& scene, const SceneGeometry& geometry,
   const std::vector<TileRect> tiles = tilesToRender(grid, settings.crop);
   const int tileCount = int(tiles.size());
   const int threads = resolveThreadCount(settings.threads, tileCount);
-  const WhittedIntegrator integrator(scene, geometry, settings.maxDepth,
-                                     {settings.skipZeroContribution, settings.minWeight});
-  const TileRenderer renderer{scene, geometry, settings, frame, integrator, control, image};
+  const SampleTracer tracer(scene, geometry, settings, frame);
+  const TileRenderer renderer{geometry, settings, frame, tracer, control, image};
   std::vector<RayCounts> perThread(static_cast<std::size_t>(threads));
+  std::vector<WorkerBuffers> buffers(static_cast<std::size_t>(threads));
   std::atomic<int> tilesDone{0};
   std::atomic<std::uint64_t> raysSoFar{0};
 
   const bool complete = runPool(tileCount, threads, control.cancel, [&](int tile, int worker) {
     RayCounts counts;
     const TileRect rect = tiles[std::size_t(tile)];
-    renderer.tile(rect, counts);
+    renderer.tile(rect, counts, buffers[std::size_t(worker)]);
     perThread[std::size_t(worker)] += counts;
     if (renderer.cancelled()) return;  // the tile may be unfinished: report it as not done
     const int done = tilesDone.fetch_add(1) + 1;
