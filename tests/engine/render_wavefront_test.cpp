@@ -2,6 +2,7 @@
 // order and must give the same floats: the same images bit for bit, the same PNG bytes and the
 // same ray counts, for every scene, sampling pattern and thread count.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cstring>
 #include <filesystem>
@@ -63,9 +64,11 @@ std::string fileBytes(const std::filesystem::path& path) {
 }
 
 void expectSamePng(const Image& a, const Image& b, const std::string& what) {
+  // Named by process, so that test runs in other checkouts on the machine do not share the files.
+  const std::string id = std::to_string(::getpid());
   const std::filesystem::path dir = std::filesystem::temp_directory_path();
-  const std::filesystem::path pa = dir / "kdtrace_wavefront_a.png";
-  const std::filesystem::path pb = dir / "kdtrace_wavefront_b.png";
+  const std::filesystem::path pa = dir / ("kdtrace_wavefront_" + id + "_a.png");
+  const std::filesystem::path pb = dir / ("kdtrace_wavefront_" + id + "_b.png");
   writeImage(pa, a);
   writeImage(pb, b);
   const std::string ba = fileBytes(pa), bb = fileBytes(pb);
