@@ -361,8 +361,24 @@ def exactness_section():
             "\n".join(body).strip() + "\n")
 
 
+def kept_section(title):
+    """A hand-written section of the current docs/performance.md ("## " + title up to the next
+    "## "), kept as it is when the report is regenerated: its figures come from measurements this
+    script does not make."""
+    path = os.path.join(DOCS, "performance.md")
+    if not os.path.exists(path):
+        return None
+    lines = open(path).read().splitlines()
+    head = next((i for i, l in enumerate(lines) if l.strip() == "## " + title), None)
+    if head is None:
+        return None
+    end = next((i for i in range(head + 1, len(lines)) if lines[i].startswith("## ")), len(lines))
+    return "\n".join(lines[head:end]).strip() + "\n"
+
+
 def main():
     os.makedirs(IMAGES, exist_ok=True)
+    wavefront = kept_section("Wavefront integrator")
     default_threshold = float(os.environ.get("AA_THRESHOLD", "0.05"))
     load = ""
     if os.path.exists(os.path.join(DATA, "build.json")):
@@ -380,6 +396,8 @@ def main():
              "## Thread scaling\n", threads_section(),
              "## Acceleration structure\n", build_section(), trace_section(),
              "## Ray/triangle tests\n", exactness_section()]
+    if wavefront:
+        parts.append(wavefront)
     with open(os.path.join(DOCS, "performance.md"), "w") as f:
         f.write("\n".join(parts))
 

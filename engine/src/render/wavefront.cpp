@@ -63,10 +63,11 @@ void WavefrontIntegrator::shadeHit(const kdt::Hit& hit, std::size_t ray, int dep
   WavefrontBuffers::Node& n = b.nodes.emplace_back();
   n.local = s.local;
   n.slot = b.links[ray].slot;
-  for (const Light& light : scene_.lights) {
+  for (std::size_t l = 0; l < scene_.lights.size(); ++l) {
     WavefrontBuffers::Shadow shadow;
     shadow.node = node;
-    if (lightTerm(geometry_, s, light, skipping_, shadow.term, shadow.query, counts))
+    shadow.light = std::uint32_t(l);
+    if (lightTerm(geometry_, s, scene_.lights[l], skipping_, shadow.term, shadow.query, counts))
       b.shadows.push_back(shadow);
   }
   if (depth >= maxDepth_) return;
@@ -85,22 +86,26 @@ void WavefrontIntegrator::shadeHit(const kdt::Hit& hit, std::size_t ray, int dep
 
 void WavefrontIntegrator::resolveShadows(WavefrontBuffers& b) const {
   // Closest-hit queries (point lights: a blocker must lie before the segment's end) and any-hit
-  // queries (directional lights) go in separate calls; each keeps the generation's order.
-  b.shadowQueries.clear();
-  b.shadowOf.clear();
-  for (std::size_t i = 0; i < b.shadows.size(); ++i)
-    if (b.shadows[i].query.toPoint) {
-      const ShadowQuery& q = b.shadows[i].query;
-      b.shadowQueries.push_back({q.ray, q.tMin, q.tMax});
-      b.shadowOf.push_back(std::uint32_t(i));
-    }
-  const std::size_t points = b.shadowQueries.size();
-  for (std::size_t i = 0; i < b.shadows.size(); ++i)
-    if (!b.shadows[i].query.toPoint) {
-      const ShadowQuery& q = b.shadows[i].query;
-      b.shadowQueries.push_back({q.ray, q.tMin, q.tMax});
-      b.shadowOf.push_back(std::uint32_t(i));
-    }
+  // queries (directional lights) go in separate calls. Within each, a counting sort puts each
+  // light's queries together in generation order: rays from neighbouring hits to one light are
+  // coherent, so that fours of them form packets, where alternating lights would not.
+  const std::size_t lights = scene_.lights.size();
+  const auto bucket = [&](const WavefrontBuffers::Shadow& sh) {
+    return (sh.query.toPoint ? 0 : lights) + sh.light;
+  };
+  b.shadowBuckets.assign(2 * lights + 1, 0);
+  for (const WavefrontBuffers::Shadow& sh : b.shadows) ++b.shadowBuckets[bucket(sh) + 1];
+  for (std::size_t k = 1; k < b.shadowBuckets.size(); ++k)
+    b.shadowBuckets[k] += b.shadowBuckets[k - 1];
+  const std::size_t points = b.shadowBuckets[lights];
+  b.shadowQueries.resize(b.shadows.size());
+  b.shadowOf.resize(b.shadows.size());
+  for (std::size_t i = 0; i < b.shadows.size(); ++i) {
+    const ShadowQuery& q = b.shadows[i].query;
+    const std::uint32_t at = b.shadowBuckets[bucket(b.shadows[i])]++;
+    b.shadowQueries[at] = {q.ray, q.tMin, q.tMax};
+    b.shadowOf[at] = std::uint32_t(i);
+  }
   const std::span<const kdt::RayQuery> all(b.shadowQueries);
   b.shadowHits.resize(points);
   b.occluded.resize(all.size() - points);

@@ -48,6 +48,7 @@ struct WavefrontBuffers {
   /// A light term waiting for its shadow ray's answer.
   struct Shadow {
     std::uint32_t node = 0;
+    std::uint32_t light = 0;  ///< index into Scene::lights
     glm::vec3 term{0.0f};
     ShadowQuery query;
   };
@@ -58,8 +59,10 @@ struct WavefrontBuffers {
   std::vector<glm::vec3> radiance;  ///< per ray of the batch, every generation
   std::vector<Node> nodes;
   std::vector<Shadow> shadows;
-  std::vector<kdt::RayQuery> shadowQueries;  ///< point lights first, then directional ones
-  std::vector<std::uint32_t> shadowOf;       ///< the `shadows` entry of each shadowQueries entry
+  /// Point-light queries first, then directional ones, each light's together (shadowBuckets).
+  std::vector<kdt::RayQuery> shadowQueries;
+  std::vector<std::uint32_t> shadowBuckets;
+  std::vector<std::uint32_t> shadowOf;  ///< the `shadows` entry of each shadowQueries entry
   std::vector<kdt::Hit> shadowHits;
   std::vector<std::uint8_t> occluded;
   std::vector<std::uint8_t> blocked;  ///< per `shadows` entry
