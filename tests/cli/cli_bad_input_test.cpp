@@ -78,6 +78,22 @@ TEST(CliBadInput, AbsurdOptionsAreNamed) {
   expectRefused(dir, "render " + mesh + " --integrator breadth-first", "integrator");
 }
 
+TEST(CliBadInput, BadSpotConesAreNamed) {
+  TempDir dir("spot");
+  const std::string head = R"({"objects": [{"shape": "sphere"}], "lights": [{"type": "spot",
+      "position": [0, 3, 0], "direction": [0, -1, 0], "intensity": 1, )";
+  const std::pair<const char*, const char*> bad[] = {
+      {R"("inner_angle": 40, "outer_angle": 30)", "outer_angle"},
+      {R"("outer_angle": 120)", "outer_angle"},
+      {R"("inner_angle": -5)", "inner_angle"},
+      {R"("inner_angle": NaN)", "malformed JSON"}};
+  for (const auto& [cone, mention] : bad) {
+    const auto scene = dir.write("spot.json", head + cone + "}]}");
+    expectRefused(dir, "render " + scene.string(), "spot.json");
+    expectRefused(dir, "render " + scene.string(), mention);
+  }
+}
+
 TEST(CliBadInput, UnknownOutputFormatIsNamed) {
   TempDir dir("format");
   const std::string mesh = dir.write("tri.obj", kTriangleObj).string();

@@ -155,21 +155,60 @@ TEST(LoaderGltfStructure, PointsAndLinesAreSkippedWithOneWarning) {
                                          "they have no surface to trace");
 }
 
-TEST(LoaderGltfStructure, SpotLightBecomesAPointLightWithAWarning) {
+std::string spotLightParts(Parts& p, const std::string& spot) {
+  p.nodes = R"([{"mesh": 0, "children": [1]},
+               {"translation": [0, 0, 3], "rotation": [0.7071068, 0, 0, 0.7071068],
+                "extensions": {"KHR_lights_punctual": {"light": 0}}}])";
+  p.extra = R"(, "extensionsUsed": ["KHR_lights_punctual"], "extensions": {"KHR_lights_punctual":
+      {"lights": [{"type": "spot", "intensity": 2, "spot": )" +
+            spot + "}]}}";
+  return gltf(p);
+}
+
+TEST(LoaderGltfStructure, SpotLightLoadsAsASpotLightDownTheNodesMinusZ) {
   ScratchDir dir;
   Parts p;
-  p.nodes = R"([{"mesh": 0, "children": [1]},
-               {"translation": [0, 0, 3], "extensions": {"KHR_lights_punctual": {"light": 0}}}])";
-  p.extra = R"(, "extensionsUsed": ["KHR_lights_punctual"], "extensions": {"KHR_lights_punctual":
-      {"lights": [{"type": "spot", "intensity": 2, "spot": {"outerConeAngle": 0.5}}]}})";
-  const Scene s = loadScene(dir.write("t.gltf", gltf(p)));
+  const Scene s = loadScene(
+      dir.write("t.gltf", spotLightParts(p, R"({"innerConeAngle": 0.25, "outerConeAngle": 0.5})")));
   ASSERT_EQ(s.lights.size(), 1u);
-  EXPECT_EQ(s.lights[0].type, Light::Type::Point);
-  ASSERT_EQ(s.loadStats.warnings.size(), 1u);
-  EXPECT_EQ(s.loadStats.warnings[0], prefix(dir) +
-                                         "KHR_lights_punctual lights[0] is a spot light; "
-                                         "spot lights are not implemented: rendered as a "
-                                         "point light");
+  const Light& l = s.lights[0];
+  EXPECT_EQ(l.type, Light::Type::Spot);
+  EXPECT_TRUE(s.loadStats.warnings.empty()) << s.loadStats.warnings[0];
+  EXPECT_NEAR(l.position.z, 3.0f, 1e-6f);
+  // A quarter turn about +X takes the node's -Z to -Y.
+  EXPECT_NEAR(l.direction.x, 0.0f, 1e-6f);
+  EXPECT_NEAR(l.direction.y, -1.0f, 1e-6f);
+  EXPECT_NEAR(l.direction.z, 0.0f, 1e-6f);
+  EXPECT_NEAR(l.innerAngle, 0.25 * 180.0 / M_PI, 1e-4);
+  EXPECT_NEAR(l.outerAngle, 0.5 * 180.0 / M_PI, 1e-4);
+  EXPECT_TRUE(l.inverseSquare) << "KHR_lights_punctual: intensity in candela, inverse-square";
+  EXPECT_EQ(l.intensity, glm::vec3(2.0f));
+}
+
+TEST(LoaderGltfStructure, SpotLightWithoutAnglesGetsTheSpecificationsDefaults) {
+  ScratchDir dir;
+  Parts p;
+  const Scene s = loadScene(dir.write("t.gltf", spotLightParts(p, "{}")));
+  ASSERT_EQ(s.lights.size(), 1u);
+  EXPECT_EQ(s.lights[0].innerAngle, 0.0f);
+  EXPECT_NEAR(s.lights[0].outerAngle, 45.0f, 1e-4f);
+}
+
+TEST(LoaderGltfStructure, SpotConeAnglesOutOfRangeAreRefusedNamingThePath) {
+  ScratchDir dir;
+  const std::pair<const char*, const char*> bad[] = {
+      {R"({"innerConeAngle": 0.5, "outerConeAngle": 0.25})", "spot.outerConeAngle"},
+      {R"({"outerConeAngle": 1.6})", "spot.outerConeAngle"},
+      {R"({"innerConeAngle": 1.7, "outerConeAngle": 1.5})", "spot.innerConeAngle"},
+      {R"({"innerConeAngle": -0.1})", "spot.innerConeAngle"}};
+  for (const auto& [spot, where] : bad) {
+    Parts p;
+    const std::filesystem::path file = dir.write("t.gltf", spotLightParts(p, spot));
+    const std::string what = loadErrorMessage(file);
+    EXPECT_NE(what.find(file.string()), std::string::npos) << spot << ": " << what;
+    EXPECT_NE(what.find(std::string("KHR_lights_punctual.lights[0].") + where), std::string::npos)
+        << spot << ": " << what;
+  }
 }
 
 TEST(LoaderGltfStructure, SceneWithoutTrianglesLoadsWithAWarning) {

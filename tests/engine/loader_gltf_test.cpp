@@ -253,6 +253,34 @@ TEST(LoaderGltf, PbrMapsToPhongAndExtrasOverride) {
   EXPECT_EQ(gold.kr, glm::vec3(1, 0.8f, 0.3f)) << "smooth metal mirrors";
 }
 
+TEST(LoaderGltf, TransmissionMaterialIsAFresnelDielectricAndExtrasSetTheGlassOptions) {
+  ScratchDir dir;
+  const std::string extra = R"(, "extensionsUsed": ["KHR_materials_transmission"], "materials": [
+      {"pbrMetallicRoughness": {"metallicFactor": 0},
+       "extensions": {"KHR_materials_transmission": {"transmissionFactor": 0.75}}},
+      {"pbrMetallicRoughness": {"metallicFactor": 0},
+       "extras": {"fresnel": true, "transmissive_shadows": true}},
+      {"extras": {"fresnel": 1}}])";
+  const auto material = [&](int i) {
+    const Scene s =
+        loadScene(dir.write("m.gltf", triangleGltf(R"([{"mesh": 0}])", extra, "", 3,
+                                                   R"(, "material": )" + std::to_string(i))));
+    return s.materials.at(std::size_t(s.meshes.at(0).material));
+  };
+  const Material glass = material(0);
+  EXPECT_TRUE(glass.fresnel) << "on for glTF transmission materials";
+  EXPECT_FALSE(glass.transmissiveShadows);
+  EXPECT_EQ(glass.kt, glm::vec3(0.75f));
+  EXPECT_EQ(glass.kr, glm::vec3(0.75f)) << "the dielectric reflects, weighted by F";
+  const Material opaque = material(1);
+  EXPECT_TRUE(opaque.fresnel && opaque.transmissiveShadows) << "extras set both";
+  EXPECT_NE(
+      testing::loadErrorMessage(
+          dir.write("m.gltf", triangleGltf(R"([{"mesh": 0}])", extra, "", 3, R"(, "material": 2)")))
+          .find("materials[2].extras.fresnel: expected true or false"),
+      std::string::npos);
+}
+
 TEST(LoaderGltf, EmbeddedImageIsDecodedFromSrgbToLinear) {
   // A 2x1 24-bit BMP: left pixel (255, 128, 0), right pixel (0, 0, 255), stored as BGR.
   std::vector<unsigned char> bmp = {'B', 'M'};

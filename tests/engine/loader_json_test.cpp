@@ -210,8 +210,8 @@ INSTANTIATE_TEST_SUITE_P(
             {"objects[0].transform", "cannot be combined"}},
         BadScene{"unknownLightType",
                  "{" CAM ", " OBJ
-                 R"(, "lights": [{"type": "spot", "position": [0,0,0], "intensity": 1}]})",
-                 {"lights[0].type", "spot"}},
+                 R"(, "lights": [{"type": "area", "position": [0,0,0], "intensity": 1}]})",
+                 {"lights[0].type", "area"}},
         BadScene{"directionalWithoutDirection",
                  "{" CAM ", " OBJ R"(, "lights": [{"type": "directional", "intensity": 1}]})",
                  {"lights[0]", "\"direction\""}},

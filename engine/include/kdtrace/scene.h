@@ -36,15 +36,27 @@ struct Material {
   glm::vec3 ke{0.0f};
   int emissiveTexture = -1;  ///< sRGB colour map multiplying ke, or -1
   glm::mat3 emissiveUvTransform{1.0f};
+  /// Reflection and transmission weighted by the unpolarised dielectric Fresnel reflectance F for
+  /// ior: F·kr and (1 − F)·kt (kr and kt act as tints); off: kr and kt as they are.
+  bool fresnel = false;
+  /// Shadow rays pass through this surface with their weight multiplied by kt (when kt > 0)
+  /// instead of being blocked; they are not refracted (render/shading.h, shadowTransmittance).
+  bool transmissiveShadows = false;
 };
 
 struct Light {
-  enum class Type { Point, Directional };
+  enum class Type { Point, Directional, Spot };
   Type type = Type::Point;
-  glm::vec3 position{0.0f};                ///< point lights
-  glm::vec3 direction{0.0f, -1.0f, 0.0f};  ///< directional lights: the direction light travels
-  glm::vec3 intensity{1.0f};               ///< RGB
-  bool inverseSquare = false;              ///< point lights: divide by distance²
+  glm::vec3 position{0.0f};  ///< point and spot lights
+  /// Directional lights: the direction light travels; spot lights: the cone's axis, pointing away
+  /// from the light. Unit length.
+  glm::vec3 direction{0.0f, -1.0f, 0.0f};
+  glm::vec3 intensity{1.0f};   ///< RGB
+  bool inverseSquare = false;  ///< point and spot lights: divide by distance²
+  /// Spot lights: degrees from the axis, 0 <= innerAngle <= outerAngle <= 90, as glTF
+  /// KHR_lights_punctual's innerConeAngle / outerConeAngle (kdtrace/spot_cone.h).
+  float innerAngle = 0.0f;
+  float outerAngle = 45.0f;
 };
 
 /// Pinhole camera. fovY is the full vertical field of view in degrees.

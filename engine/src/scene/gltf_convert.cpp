@@ -42,16 +42,22 @@ Camera cameraAtNode(double yfov, double aspectRatio, const glm::mat4& world) {
 }
 
 Light punctualLightAtNode(const std::string& type, glm::vec3 colour, float intensity,
-                          const glm::mat4& world) {
+                          const glm::mat4& world, double innerCone, double outerCone) {
   Light l;
   l.intensity = colour * intensity;
+  const glm::vec3 down = glm::normalize(glm::mat3(world) * glm::vec3(0, 0, -1));
   if (type == "directional") {
     l.type = Light::Type::Directional;
-    l.direction = glm::normalize(glm::mat3(world) * glm::vec3(0, 0, -1));
-  } else {
-    l.type = Light::Type::Point;
-    l.position = glm::vec3(world[3]);
-    l.inverseSquare = true;
+    l.direction = down;
+    return l;
+  }
+  l.type = type == "spot" ? Light::Type::Spot : Light::Type::Point;
+  l.position = glm::vec3(world[3]);
+  l.inverseSquare = true;
+  if (l.type == Light::Type::Spot) {
+    l.direction = down;
+    l.innerAngle = float(glm::degrees(innerCone));
+    l.outerAngle = float(glm::degrees(outerCone));
   }
   return l;
 }
@@ -70,6 +76,12 @@ Material phongFromPbr(const PbrMaterial& pbr) {
   m.kr = base * metallic * (1.0f - roughness);
   m.kt = glm::vec3(transmission * (1.0f - metallic));
   m.ior = pbr.ior > 0.0f ? pbr.ior : 1.5f;
+  if (transmission > 0.0f) {
+    // The dielectric's own reflection, weighted by its Fresnel reflectance like the transmission
+    // (KHR_materials_transmission: the glass is a dielectric BTDF under a Fresnel-weighted BRDF).
+    m.kr = glm::min(m.kr + m.kt, glm::vec3(1.0f));
+    m.fresnel = true;
+  }
   return m;
 }
 

@@ -21,10 +21,11 @@ glm::mat4 nodeTransform(const std::vector<double>& matrix, const std::vector<dou
 /// image is 640 wide and 640 / aspectRatio high when the aspect ratio is given.
 Camera cameraAtNode(double yfov, double aspectRatio, const glm::mat4& world);
 
-/// KHR_lights_punctual at a node: point lights fall off with distance², spot lights become point
-/// lights (the cone is ignored), directional lights shine down the node's -Z.
+/// KHR_lights_punctual at a node: point and spot lights fall off with distance², spot lights and
+/// directional lights shine down the node's -Z; a spot's cone angles are in radians.
 Light punctualLightAtNode(const std::string& type, glm::vec3 colour, float intensity,
-                          const glm::mat4& world);
+                          const glm::mat4& world, double innerCone = 0.0,
+                          double outerCone = 0.7853981633974483);
 
 struct PbrMaterial {
   glm::vec3 baseColor{1.0f};
@@ -38,7 +39,8 @@ struct PbrMaterial {
 /// the glTF 2.0 specification, Appendix B). The Blinn-Phong exponent matching a GGX/Beckmann lobe
 /// of width α = roughness² is 2/α² − 2 (Walter et al., "Microfacet Models for Refraction through
 /// Rough Surfaces", EGSR 2007), clamped to [1, 4096]. Mirror weight fades with roughness, since a
-/// Whitted mirror is perfectly sharp.
+/// Whitted mirror is perfectly sharp. Transmissive materials are Fresnel dielectrics: their
+/// transmission weight is added to the mirror weight and both are weighted by Fresnel's F.
 Material phongFromPbr(const PbrMaterial& pbr);
 
 /// Means of the blue (metallic) and green (roughness) channels of a metallicRoughnessTexture, as

@@ -474,6 +474,11 @@ class Importer {
       if (key == "shininess") m.shininess = std::max(0.0f, number(extras.Get(key), key));
       if (key == "ior" && !((m.ior = number(extras.Get(key), key)) > 0.0f))
         fail(w + ".ior: must be positive");
+      if (key == "fresnel" || key == "transmissive_shadows") {
+        const tinygltf::Value& v = extras.Get(key);
+        if (!v.IsBool()) fail(w + "." + key + ": expected true or false");
+        (key == "fresnel" ? m.fresnel : m.transmissiveShadows) = v.Get<bool>();
+      }
     }
   }
 
@@ -534,12 +539,10 @@ class Importer {
     if (index < 0 || std::size_t(index) >= model_.lights.size())
       fail("KHR_lights_punctual light " + std::to_string(index) + " out of range");
     const tinygltf::Light& g = model_.lights[std::size_t(index)];
-    if (g.type == "spot")
-      warn("KHR_lights_punctual lights[" + std::to_string(index) +
-           "] is a spot light; spot lights are not implemented: rendered as a point light");
     const glm::vec3 colour =
         g.color.size() == 3 ? glm::vec3(g.color[0], g.color[1], g.color[2]) : glm::vec3(1.0f);
-    const Light l = punctualLightAtNode(g.type, colour, float(g.intensity), world);
+    const Light l = punctualLightAtNode(g.type, colour, float(g.intensity), world,
+                                        g.spot.innerConeAngle, g.spot.outerConeAngle);
     for (int c = 0; c < 3; ++c)
       if (!(l.intensity[c] >= 0.0f && std::isfinite(l.intensity[c])))
         fail("KHR_lights_punctual light " + std::to_string(index) + ": negative or non-finite");

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <initializer_list>
 #include <map>
+#include <numbers>
 
 #include "kdtrace/error.h"
 #include "scene/gltf_file_guard.h"
@@ -304,8 +305,19 @@ void Checker::checkLight(const json& l, const std::string& w) {
   optNumber(l, "range", w, 0.0);
   if (type != "spot") return;
   const json& s = object(required(l, "spot", w), at(w, "spot"));
-  optNumber(s, "innerConeAngle", at(w, "spot"), 0.0);
-  optNumber(s, "outerConeAngle", at(w, "spot"), 0.0);
+  const std::string ws = at(w, "spot");
+  optNumber(s, "innerConeAngle", ws, 0.0);
+  optNumber(s, "outerConeAngle", ws, 0.0);
+  // KHR_lights_punctual: 0 <= innerConeAngle < outerConeAngle <= pi/2 (equal angles, a hard
+  // edge, are accepted).
+  const double inner = s.value("innerConeAngle", 0.0),
+               outer = s.value("outerConeAngle", std::numbers::pi / 4);
+  for (auto [key, angle] : {std::pair{"innerConeAngle", inner}, std::pair{"outerConeAngle", outer}})
+    if (angle > std::numbers::pi / 2)
+      fail(at(ws, key), "must be at most pi/2, got " + std::to_string(angle));
+  if (outer < inner)
+    fail(at(ws, "outerConeAngle"), "must not be less than innerConeAngle (" +
+                                       std::to_string(outer) + " < " + std::to_string(inner) + ")");
 }
 
 }  // namespace

@@ -1,5 +1,5 @@
-// Readers for the parts of a JSON scene that build something beyond plain values: the sky,
-// terrain objects and render hints (docs/scene-format.md). scene_json.cpp calls them.
+// Readers for the parts of a JSON scene that build something beyond plain values: lights, the
+// sky, terrain objects and render hints (docs/scene-format.md). scene_json.cpp calls them.
 #pragma once
 
 #include <filesystem>
@@ -9,6 +9,9 @@
 #include "scene/json_reader.h"
 
 namespace kdtrace::jsonscene {
+
+/// One entry of "lights" (point, directional or spot), at key path `where`.
+Light readLight(const Reader& r, const json& j, const std::string& where);
 
 /// The top-level "sky" object; image paths are relative to `folder`.
 Sky readSky(const Reader& r, const json& j, const std::filesystem::path& folder);

@@ -58,6 +58,11 @@ class Reader {
     return int(v);
   }
 
+  bool boolean(const json& j, const std::string& where) const {
+    if (!j.is_boolean()) fail(where, "expected true or false, got " + std::string(j.type_name()));
+    return j.get<bool>();
+  }
+
   std::string string(const json& j, const std::string& where) const {
     if (!j.is_string()) fail(where, "expected a string, got " + std::string(j.type_name()));
     return j.get<std::string>();

@@ -66,35 +66,6 @@ Camera readCamera(const Reader& r, const json& j) {
   return c;
 }
 
-Light readLight(const Reader& r, const json& j, const std::string& w) {
-  r.keys(j, w, {"type", "position", "direction", "intensity", "falloff"});
-  Light l;
-  const std::string type = r.string(r.required(j, "type", w), w + ".type");
-  if (type == "point") {
-    l.type = Light::Type::Point;
-    l.position = r.vec<3>(r.required(j, "position", w), w + ".position");
-    if (find(j, "direction")) r.fail(w + ".direction", "a point light has no direction");
-  } else if (type == "directional") {
-    l.type = Light::Type::Directional;
-    l.direction = r.vec<3>(r.required(j, "direction", w), w + ".direction");
-    if (!(glm::length(l.direction) > 0.0f)) r.fail(w + ".direction", "must not be zero");
-    l.direction = glm::normalize(l.direction);
-    if (find(j, "position")) r.fail(w + ".position", "a directional light has no position");
-  } else {
-    r.fail(w + ".type", "unknown light type \"" + type + "\" (point, directional)");
-  }
-  l.intensity = r.colour(r.required(j, "intensity", w), w + ".intensity");
-  if (const json* f = find(j, "falloff")) {
-    const std::string falloff = r.string(*f, w + ".falloff");
-    if (falloff == "inverse_square" && l.type == Light::Type::Point)
-      l.inverseSquare = true;
-    else if (falloff != "none")
-      r.fail(w + ".falloff",
-             "must be \"none\" or (point lights) \"inverse_square\", got \"" + falloff + "\"");
-  }
-  return l;
-}
-
 /// {"checker": {"squares": n, "colours": [rgb, rgb]}}: a procedural texture, made once per scene
 /// for each distinct checker.
 int readChecker(const Reader& r, Scene& scene, const json& j, const std::string& w) {
@@ -146,12 +117,15 @@ void readMaps(const Reader& r, Scene& scene, const json& j, const std::string& w
   if (const json* v = find(j, "ke")) m.ke = r.colour(*v, w + ".ke");
 }
 
+/// `m` starts as the scene's defaults (transmissive_shadows at the top level).
 Material readMaterial(const Reader& r, Scene& scene, const json& j, const std::string& w,
-                      const fs::path& folder) {
+                      const fs::path& folder, Material m) {
   r.keys(j, w,
          {"ka", "kd", "ks", "shininess", "kr", "kt", "ior", "diffuse_texture", "normal_texture",
-          "normal_scale", "ke", "emissive_texture"});
-  Material m;
+          "normal_scale", "ke", "emissive_texture", "fresnel", "transmissive_shadows"});
+  if (const json* v = find(j, "fresnel")) m.fresnel = r.boolean(*v, w + ".fresnel");
+  if (const json* v = find(j, "transmissive_shadows"))
+    m.transmissiveShadows = r.boolean(*v, w + ".transmissive_shadows");
   if (const json* v = find(j, "ka")) m.ka = r.colour(*v, w + ".ka");
   if (const json* v = find(j, "kd")) m.kd = r.colour(*v, w + ".kd");
   if (const json* v = find(j, "ks")) m.ks = r.colour(*v, w + ".ks");
@@ -178,8 +152,9 @@ void readMaterials(const Reader& r, Scene& scene, const json& j, const fs::path&
                    std::map<std::string, int>& names) {
   if (!j.is_object()) r.fail("materials", "expected an object of named materials");
   names["default"] = 0;
+  const Material defaults = scene.materials[0];
   for (const auto& [name, value] : j.items()) {
-    Material m = readMaterial(r, scene, value, "materials." + name, folder);
+    Material m = readMaterial(r, scene, value, "materials." + name, folder, defaults);
     m.name = name;
     if (name == "default") {
       scene.materials[0] = m;
@@ -324,20 +299,24 @@ Scene loadJsonScene(const fs::path& file, const LoadOptions& options) {
   const json root = parseFile(file);
   const Reader r(file.string());
   r.keys(root, "scene",
-         {"camera", "ambient", "background", "sky", "lights", "materials", "objects", "render"});
+         {"camera", "ambient", "background", "sky", "lights", "materials", "objects", "render",
+          "transmissive_shadows"});
   const fs::path folder = file.parent_path();
   Scene scene;
   scene.source = file;
 
   if (const json* a = find(root, "ambient")) scene.ambient = r.colour(*a, "ambient");
   if (const json* b = find(root, "background")) scene.background = r.colour(*b, "background");
+  if (const json* t = find(root, "transmissive_shadows"))
+    scene.materials[0].transmissiveShadows = r.boolean(*t, "transmissive_shadows");
   if (const json* sky = find(root, "sky")) scene.sky = jsonscene::readSky(r, *sky, folder);
   if (const json* hints = find(root, "render"))
     scene.render = jsonscene::readRenderHints(r, *hints);
   if (const json* lights = find(root, "lights")) {
     if (!lights->is_array()) r.fail("lights", "expected an array");
     for (std::size_t i = 0; i < lights->size(); ++i)
-      scene.lights.push_back(readLight(r, (*lights)[i], "lights[" + std::to_string(i) + "]"));
+      scene.lights.push_back(
+          jsonscene::readLight(r, (*lights)[i], "lights[" + std::to_string(i) + "]"));
   }
   std::map<std::string, int> materials{{"default", 0}};
   if (const json* m = find(root, "materials")) readMaterials(r, scene, *m, folder, materials);
