@@ -74,17 +74,25 @@ bool drawRenderSettings(RenderSettings& s) {
 
 bool drawLight(Light& l) {
   bool edited = false;
-  int type = l.type == Light::Type::Point ? 0 : 1;
-  if (ImGui::Combo("type", &type, "point\0directional\0")) {
-    l.type = type == 0 ? Light::Type::Point : Light::Type::Directional;
+  int type = int(l.type);
+  if (ImGui::Combo("type", &type, "point\0directional\0spot\0")) {
+    l.type = Light::Type(type);
     edited = true;
   }
-  if (l.type == Light::Type::Point) {
+  if (l.type != Light::Type::Directional) {
     edited |= ImGui::DragFloat3("position", &l.position.x, 0.05f);
     edited |= ImGui::Checkbox("inverse-square falloff", &l.inverseSquare);
-  } else {
+  }
+  if (l.type != Light::Type::Point) {
     edited |= ImGui::DragFloat3("direction", &l.direction.x, 0.01f);
-    if (glm::length(l.direction) == 0.0f) l.direction = {0.0f, -1.0f, 0.0f};
+    if (!(glm::length(l.direction) > 0.0f)) l.direction = {0.0f, -1.0f, 0.0f};
+  }
+  if (l.type == Light::Type::Spot) {
+    // Degrees from the axis, kept to 0 <= inner <= outer <= 90 as the loader demands.
+    edited |= ImGui::SliderFloat("inner angle", &l.innerAngle, 0.0f, 90.0f, "%.1f deg");
+    edited |= ImGui::SliderFloat("outer angle", &l.outerAngle, 0.0f, 90.0f, "%.1f deg");
+    l.innerAngle = std::clamp(l.innerAngle, 0.0f, 90.0f);
+    l.outerAngle = std::clamp(l.outerAngle, l.innerAngle, 90.0f);
   }
   // Intensity is shown as a colour (its largest channel 1) times a scalar.
   float scale = std::max({l.intensity.r, l.intensity.g, l.intensity.b});
@@ -150,6 +158,10 @@ bool drawMaterials(PanelModel& m) {
   if (mat.normalTexture >= 0)
     edited |= ImGui::DragFloat("normal map scale", &mat.normalScale, 0.01f, -4.0f, 4.0f);
   mat.ke = glm::max(mat.ke, 0.0f);
+  // Traced only: the preview has no reflections, refractions or shadows.
+  edited |= ImGui::Checkbox("Fresnel (traced)", &mat.fresnel);
+  ImGui::SameLine();
+  edited |= ImGui::Checkbox("light through (traced)", &mat.transmissiveShadows);
   mat.shininess = std::max(mat.shininess, 0.0f);
   mat.ior = std::max(mat.ior, 0.05f);
   mat.kr = glm::clamp(mat.kr, 0.0f, 1.0f);

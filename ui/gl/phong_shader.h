@@ -36,7 +36,9 @@ out vec4 fragColour;
 
 const int kMaxLights = 16;
 uniform int uLightCount;
-uniform int uLightType[kMaxLights];  // 0 point, 1 directional
+uniform int uLightType[kMaxLights];  // 0 point, 1 directional, 2 spot
+uniform float uLightSpotScale[kMaxLights];  // kdtrace/spot_cone.h
+uniform float uLightSpotOffset[kMaxLights];
 uniform vec3 uLightPosition[kMaxLights];
 uniform vec3 uLightDirection[kMaxLights];
 uniform vec3 uLightIntensity[kMaxLights];
@@ -93,7 +95,7 @@ void main() {
   for (int i = 0; i < uLightCount; ++i) {
     vec3 toLight;
     vec3 intensity = uLightIntensity[i];
-    if (uLightType[i] == 0) {
+    if (uLightType[i] != 1) {
       toLight = uLightPosition[i] - vPosition;
       float d2 = dot(toLight, toLight);
       if (!(d2 > 0.0)) continue;
@@ -102,6 +104,11 @@ void main() {
       toLight = -uLightDirection[i];
     }
     vec3 l = normalize(toLight);
+    if (uLightType[i] == 2) {
+      float cosAxis = dot(normalize(uLightDirection[i]), -l);
+      float t = clamp(cosAxis * uLightSpotScale[i] + uLightSpotOffset[i], 0.0, 1.0);
+      intensity *= t * t;
+    }
     float cosTheta = dot(n, l);
     if (!(cosTheta > 0.0) || dot(geometric, l) * viewerSide <= 0.0) continue;
     vec3 r = reflect(-l, n);

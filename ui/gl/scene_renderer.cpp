@@ -8,6 +8,7 @@
 
 #include "gl/phong_shader.h"
 #include "kdtrace/image_io.h"
+#include "kdtrace/spot_cone.h"
 #include "view_projection.h"
 
 namespace kdtrace::ui {
@@ -126,7 +127,11 @@ void SceneRenderer::setLights(const ShadingParams& params) const {
   };
   for (int i = 0; i < count; ++i) {
     const Light& l = params.lights[std::size_t(i)];
-    glUniform1i(at("uLightType", i), l.type == Light::Type::Point ? 0 : 1);
+    const int type = l.type == Light::Type::Point ? 0 : l.type == Light::Type::Directional ? 1 : 2;
+    glUniform1i(at("uLightType", i), type);
+    const SpotCone cone = spotCone(l);
+    glUniform1f(at("uLightSpotScale", i), cone.scale);
+    glUniform1f(at("uLightSpotOffset", i), cone.offset);
     glUniform3fv(at("uLightPosition", i), 1, glm::value_ptr(l.position));
     glUniform3fv(at("uLightDirection", i), 1, glm::value_ptr(l.direction));
     glUniform3fv(at("uLightIntensity", i), 1, glm::value_ptr(l.intensity));
