@@ -157,7 +157,7 @@ TEST(LoaderGltfStructure, PointsAndLinesAreSkippedWithOneWarning) {
 
 std::string spotLightParts(Parts& p, const std::string& spot) {
   p.nodes = R"([{"mesh": 0, "children": [1]},
-               {"translation": [0, 0, 3], "rotation": [0.7071068, 0, 0, 0.7071068],
+               {"translation": [0, 0, 3], "rotation": [-0.7071068, 0, 0, 0.7071068],
                 "extensions": {"KHR_lights_punctual": {"light": 0}}}])";
   p.extra = R"(, "extensionsUsed": ["KHR_lights_punctual"], "extensions": {"KHR_lights_punctual":
       {"lights": [{"type": "spot", "intensity": 2, "spot": )" +
@@ -175,7 +175,7 @@ TEST(LoaderGltfStructure, SpotLightLoadsAsASpotLightDownTheNodesMinusZ) {
   EXPECT_EQ(l.type, Light::Type::Spot);
   EXPECT_TRUE(s.loadStats.warnings.empty()) << s.loadStats.warnings[0];
   EXPECT_NEAR(l.position.z, 3.0f, 1e-6f);
-  // A quarter turn about +X takes the node's -Z to -Y.
+  // A quarter turn of -90 degrees about X takes the node's -Z to -Y.
   EXPECT_NEAR(l.direction.x, 0.0f, 1e-6f);
   EXPECT_NEAR(l.direction.y, -1.0f, 1e-6f);
   EXPECT_NEAR(l.direction.z, 0.0f, 1e-6f);

@@ -1,6 +1,7 @@
 // Small scenes built in code for the renderer's analytic tests.
 #pragma once
 
+#include <cmath>
 #include <string>
 #include <utility>
 
@@ -74,6 +75,27 @@ inline Light pointLight(glm::vec3 position, glm::vec3 intensity, bool inverseSqu
   l.inverseSquare = inverseSquare;
   return l;
 }
+
+/// A camera at (0, height, 0) looking straight down with image-up = -z: pixel (x, y) sees the
+/// plane y = 0 at groundPoint(x, y).
+struct TopDownCamera {
+  float height = 5.0f, fovY = 60.0f;
+  int size = 33;
+  Camera camera() const {
+    Camera c;
+    c.position = {0.0f, height, 0.0f};
+    c.lookAt = {0.0f, 0.0f, 0.0f};
+    c.up = {0.0f, 0.0f, -1.0f};
+    c.fovY = fovY;
+    c.width = c.height = size;
+    return c;
+  }
+  glm::vec3 groundPoint(int x, int y) const {
+    const double t = std::tan(fovY * M_PI / 360.0);
+    const double sx = (2.0 * (x + 0.5) / size - 1.0) * t, sy = (1.0 - 2.0 * (y + 0.5) / size) * t;
+    return {float(height * sx), 0.0f, float(-height * sy)};
+  }
+};
 
 /// One sample per pixel at its centre: the closed-form tests look at exact pixel rays.
 inline RenderSettings exactSettings(int threads = 1) {

@@ -3,7 +3,9 @@
 #include <cmath>
 #include <limits>
 
+#include "kdtrace/spot_cone.h"
 #include "render/ray_offset.h"
+#include "shading/fresnel.h"
 #include "shading/sky.h"
 #include "shading/texture_sampling.h"
 
@@ -32,6 +34,25 @@ SecondaryRay spawned(const SceneGeometry& geometry, const HitShading& s, glm::ve
                      glm::vec3 weight, const PathWeight& path) {
   const kdt::Ray ray{toKdt(offsetRayOrigin(*s.hit, dir)), toKdt(dir)};
   return {ray, spawnedRayTMin(ray, geometry.triangle(s.hit->prim)), weight, path};
+}
+
+/// The transmittance of `query` from its closest hit `h` on: the product of the k_t of the
+/// surfaces that let shadow rays through, met in order along the ray, or 0 at the first that does
+/// not. The ray is not refracted (docs/scene-format.md, "Light through glass").
+glm::vec3 throughSurfaces(const SceneGeometry& geometry, const ShadowQuery& query, kdt::Hit h) {
+  glm::vec3 w(1.0f);
+  while (shadowBlockedBy(geometry, query, h)) {
+    const Material& m = *geometry.surface(h).material;
+    if (!(m.transmissiveShadows && anyPositive(m.kt))) return glm::vec3(0.0f);
+    w *= m.kt;
+    if (!anyPositive(w)) return glm::vec3(0.0f);
+    // On beyond this hit by its own error in t, so that the surface is not met twice.
+    const float tBound =
+        kdt::watertightErrorBounds(kdt::WatertightRay(query.ray), geometry.triangle(h.prim), h.t).t;
+    h = geometry.accelerator().intersect(
+        query.ray, ray_offset_detail::nextFloat(h.t + tBound, false), query.tMax);
+  }
+  return w;
 }
 
 }  // namespace
@@ -82,7 +103,8 @@ bool lightTerm(const SceneGeometry& geometry, const HitShading& s, const Light& 
   glm::vec3 intensity = light.intensity;
   // Positions are the geometry's (scene-local, SceneGeometry::origin), the light's too.
   const glm::vec3 lightPosition = geometry.toLocal(light.position);
-  if (light.type == Light::Type::Point) {
+  const bool directional = light.type == Light::Type::Directional;
+  if (!directional) {
     toLight = lightPosition - hit.position;
     const float d2 = glm::dot(toLight, toLight);
     if (!(d2 > 0.0f)) return false;
@@ -91,6 +113,9 @@ bool lightTerm(const SceneGeometry& geometry, const HitShading& s, const Light& 
     toLight = -light.direction;
   }
   const glm::vec3 l = glm::normalize(toLight);
+  // The preview multiplies in the same order (ui/gl/phong_shader.h).
+  if (light.type == Light::Type::Spot)
+    intensity *= spotAttenuation(spotCone(light), glm::dot(glm::normalize(light.direction), -l));
   const float cosTheta = glm::dot(s.n, l);
   // The geometric side the viewer is on: a light on the other side is blocked by the surface
   // itself, whatever the interpolated normal says.
@@ -109,15 +134,15 @@ bool lightTerm(const SceneGeometry& geometry, const HitShading& s, const Light& 
   ++counts.shadow;
   const glm::vec3 org = offsetRayOrigin(hit, toLight);
   query.leaves = hit.prim;
-  if (light.type != Light::Type::Point) {
+  if (directional) {
     query.ray = {toKdt(org), toKdt(toLight)};
     query.tMin = spawnedRayTMin(query.ray, geometry.triangle(hit.prim));
     query.tMax = std::numeric_limits<float>::infinity();
     query.toPoint = false;
     return true;
   }
-  // From the offset origin to the light, stopping short of it by its error bound and by the
-  // closest hit's own t error, hence a closest-hit query (render/ray_offset.h).
+  // From the offset origin to the light (a spot light's too), stopping short of it by its error
+  // bound and by the closest hit's own t error, hence a closest-hit query (render/ray_offset.h).
   const ShadowSegment seg = shadowSegmentTo(org, lightPosition);
   query.ray = {toKdt(org), toKdt(seg.dir)};
   query.tMin = spawnedRayTMin(query.ray, geometry.triangle(hit.prim));
@@ -139,6 +164,29 @@ bool shadowBlocked(const SceneGeometry& geometry, const ShadowQuery& query) {
                          geometry.accelerator().intersect(query.ray, query.tMin, query.tMax));
 }
 
+bool shadowsPassThrough(const Scene& scene) {
+  for (const Material& m : scene.materials)
+    if (m.transmissiveShadows && anyPositive(m.kt)) return true;
+  return false;
+}
+
+glm::vec3 shadowTransmittance(const SceneGeometry& geometry, const ShadowQuery& query,
+                              const kdt::Hit& answer, bool passThrough) {
+  if (!shadowBlockedBy(geometry, query, answer)) return glm::vec3(1.0f);
+  if (!passThrough) return glm::vec3(0.0f);
+  // A directional light's answer may be any hit, not the closest: the walk starts again.
+  return throughSurfaces(
+      geometry, query,
+      query.toPoint ? answer : geometry.accelerator().intersect(query.ray, query.tMin, query.tMax));
+}
+
+glm::vec3 shadowTransmittance(const SceneGeometry& geometry, const ShadowQuery& query,
+                              bool passThrough) {
+  if (!passThrough) return shadowBlocked(geometry, query) ? glm::vec3(0.0f) : glm::vec3(1.0f);
+  return throughSurfaces(geometry, query,
+                         geometry.accelerator().intersect(query.ray, query.tMin, query.tMax));
+}
+
 int secondaryRays(const SceneGeometry& geometry, const HitShading& s, const PathWeight& path,
                   const RaySkipping& skipping, SecondaryRay out[2], RayCounts& counts) {
   const SurfaceHit& hit = *s.hit;
@@ -150,23 +198,30 @@ int secondaryRays(const SceneGeometry& geometry, const HitShading& s, const Path
   // normal decides instead.
   const glm::vec3 ng =
       glm::dot(hit.geometricNormal, dir) > 0.0f ? -hit.geometricNormal : hit.geometricNormal;
-  glm::vec3 reflectWeight = m.kr;
+  // Entering or leaving is a property of the triangle's orientation, not of the interpolated
+  // normal: the geometric normal points out of the object.
+  const bool entering = glm::dot(dir, hit.geometricNormal) < 0.0f;
+  const float eta = entering ? 1.0f / m.ior : m.ior;
+  glm::vec3 reflectWeight = m.kr, transmitWeight = m.kt;
+  if (m.fresnel) {
+    const float f = fresnelDielectric(-glm::dot(s.n, dir), eta).unpolarised();
+    reflectWeight = f * m.kr;
+    transmitWeight = (1.0f - f) * m.kt;
+  }
   if (anyPositive(m.kt)) {
-    // Entering or leaving is a property of the triangle's orientation, not of the interpolated
-    // normal: the geometric normal points out of the object.
-    const bool entering = glm::dot(dir, hit.geometricNormal) < 0.0f;
-    const float eta = entering ? 1.0f / m.ior : m.ior;
     glm::vec3 refracted;
     bool through = refractDirection(dir, s.n, eta, refracted);
     if (through && glm::dot(refracted, ng) >= 0.0f)
       through = refractDirection(dir, ng, eta, refracted);
     if (through) {
-      if (const PathWeight w = path.times(m.kt); worthTracing(w, skipping)) {
+      if (const PathWeight w = path.times(transmitWeight); worthTracing(w, skipping)) {
         ++counts.refraction;
-        out[count++] = spawned(geometry, s, refracted, m.kt, w);
+        out[count++] = spawned(geometry, s, refracted, transmitWeight, w);
       } else {
         ++counts.skipped.refraction;
       }
+    } else if (m.fresnel) {
+      reflectWeight = m.kr;  // total internal reflection: F = 1
     } else {
       reflectWeight += m.kt;  // total internal reflection
     }

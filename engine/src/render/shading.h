@@ -46,9 +46,9 @@ struct HitShading {
 
 HitShading beginShading(const Scene& scene, const SurfaceHit& hit, glm::vec3 dir);
 
-/// A shadow ray. Directional lights: any hit in [tMin, tMax = ∞). Point lights: the closest hit
-/// in [tMin, tMax = 1] of the segment to the light, which blocks only before the segment's end
-/// (render/ray_offset.h, shadowHitBeforeEnd).
+/// A shadow ray. Directional lights: any hit in [tMin, tMax = ∞). Point and spot lights: the
+/// closest hit in [tMin, tMax = 1] of the segment to the light, which blocks only before the
+/// segment's end (render/ray_offset.h, shadowHitBeforeEnd).
 struct ShadowQuery {
   kdt::Ray ray;
   float tMin = 0.0f, tMax = 0.0f;
@@ -71,6 +71,24 @@ bool shadowBlockedBy(const SceneGeometry& geometry, const ShadowQuery& query, co
 /// The same, asking the accelerator for this one ray.
 bool shadowBlocked(const SceneGeometry& geometry, const ShadowQuery& query);
 
+/// Whether any material lets shadow rays through (Material::transmissiveShadows with k_t > 0).
+/// Without one, every shadow ray stays the one query of shadowBlocked: integrators ask once per
+/// scene and pass the answer to shadowTransmittance.
+bool shadowsPassThrough(const Scene& scene);
+
+/// The light a shadow ray lets through, per channel: 1 unblocked, 0 blocked. With `passThrough`
+/// (shadowsPassThrough), a surface whose material has transmissiveShadows and k_t > 0 does not
+/// block: the ray goes on through it, unrefracted (a Whitted-style approximation), its weight
+/// multiplied by k_t, so that the answer is the product of the k_t of the surfaces crossed, or 0
+/// if it meets any other. `answer` is the accelerator's answer to `query` as for shadowBlockedBy;
+/// beyond it, the ray is walked with closest-hit queries.
+glm::vec3 shadowTransmittance(const SceneGeometry& geometry, const ShadowQuery& query,
+                              const kdt::Hit& answer, bool passThrough);
+
+/// The same, asking the accelerator: without `passThrough` exactly shadowBlocked's one query.
+glm::vec3 shadowTransmittance(const SceneGeometry& geometry, const ShadowQuery& query,
+                              bool passThrough);
+
 /// A reflection or refraction ray of a hit.
 struct SecondaryRay {
   kdt::Ray ray;
@@ -80,8 +98,11 @@ struct SecondaryRay {
 };
 
 /// The secondary rays of a hit whose ray arrived with path weight `path`, in the order their
-/// radiance is added: the refraction ray, then the reflection ray (which takes k_t too on total
-/// internal reflection). Returns how many (0 to 2); counts them, and the ones it skips.
+/// radiance is added: the refraction ray, then the reflection ray. Their weights are k_t and k_r,
+/// or with Material::fresnel (1 − F)·k_t and F·k_r, F the unpolarised Fresnel reflectance for the
+/// material's ior (shading/fresnel.h). On total internal reflection there is no refraction ray
+/// and the reflection ray's weight is k_r + k_t (with fresnel: F = 1, k_r). Returns how many (0 to
+/// 2); counts them, and the ones it skips.
 int secondaryRays(const SceneGeometry& geometry, const HitShading& s, const PathWeight& path,
                   const RaySkipping& skipping, SecondaryRay out[2], RayCounts& counts);
 

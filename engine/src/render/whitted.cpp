@@ -6,7 +6,11 @@ namespace kdtrace {
 
 WhittedIntegrator::WhittedIntegrator(const Scene& scene, const SceneGeometry& geometry,
                                      int maxDepth, RaySkipping skipping)
-    : scene_(scene), geometry_(geometry), maxDepth_(maxDepth), skipping_(skipping) {}
+    : scene_(scene),
+      geometry_(geometry),
+      maxDepth_(maxDepth),
+      skipping_(skipping),
+      passThrough_(shadowsPassThrough(scene)) {}
 
 glm::vec3 WhittedIntegrator::trace(const kdt::Ray& ray, int depth, RayCounts& counts,
                                    const PathWeight& weight, float tMin) const {
@@ -35,7 +39,8 @@ glm::vec3 WhittedIntegrator::directLight(const HitShading& s, RayCounts& counts)
     glm::vec3 term;
     ShadowQuery query;
     if (!lightTerm(geometry_, s, light, skipping_, term, query, counts)) continue;
-    if (!shadowBlocked(geometry_, query)) sum += term;
+    const glm::vec3 through = shadowTransmittance(geometry_, query, passThrough_);
+    if (through != glm::vec3(0.0f)) sum += term * through;
   }
   return sum;
 }

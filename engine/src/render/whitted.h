@@ -7,9 +7,11 @@
 // hit are in render/shading.h; this integrator traces the rays they ask for depth first, one
 // accelerator query per ray.
 //
-// Simplifications, on purpose: every surface blocks shadow rays, glass included (no caustics or
-// coloured shadows); k_r and k_t are constant weights, not Fresnel terms; on total internal
-// reflection the transmitted weight k_t is added to the reflected ray.
+// Simplifications, on purpose: every surface blocks shadow rays, glass included, unless its
+// material has transmissive_shadows, when the shadow ray goes through it unrefracted with weight
+// k_t (a tinted shadow, no caustics); k_r and k_t are constant weights unless the material has
+// fresnel (render/shading.h, secondaryRays); on total internal reflection the transmitted weight
+// k_t is added to the reflected ray (with fresnel, F = 1 weights it k_r).
 #pragma once
 
 #include <glm/glm.hpp>
@@ -46,6 +48,7 @@ class WhittedIntegrator {
   const SceneGeometry& geometry_;
   int maxDepth_;
   RaySkipping skipping_;
+  bool passThrough_;  ///< shadowsPassThrough(scene_)
 };
 
 }  // namespace kdtrace
