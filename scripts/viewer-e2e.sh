@@ -104,11 +104,12 @@ p=$(psnr "$work/view-3.png" "$work/view-0.png")
 note "PSNR(after drag and r, GL at start) = $p dB"
 at_least "$p" 60 || fail "the drag did not return to OpenGL, or r did not reset the camera"
 
-# 2. Only ambient and diffuse terms, no shadows (one light, a convex object): the two renderers
-#    agree, untextured, with a bilinear-filtered diffuse texture, and with a normal map and an
-#    emissive texture (mapped_sphere.json).
+# 2. Only ambient and diffuse terms, no shadows (a convex object): the two renderers agree,
+#    untextured, with a bilinear-filtered diffuse texture, with a normal map, an emissive texture
+#    and a spot light (mapped_sphere.json), and lit by a spot light whose cone edge crosses the
+#    sphere (spot_sphere.json: the same glTF falloff in GLSL and in the tracer).
 for flat in "$diffuse" "$project/tests/data/ui/textured_sphere.json" \
-  "$project/tests/data/ui/mapped_sphere.json"; do
+  "$project/tests/data/ui/mapped_sphere.json" "$project/tests/data/ui/spot_sphere.json"; do
   rm -f "$work"/view-*.png "$work/traced.png"
   start_viewer "$flat" --width $W --height $H --threads 2 --no-panel \
     --dump-prefix "$work/view" --screenshot-on-trace-done "$work/traced.png"
