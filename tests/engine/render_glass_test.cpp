@@ -149,9 +149,17 @@ Scene shadowScene(const Material& glass, bool slab, bool directional) {
   return scene;
 }
 
+/// The image of the default (wavefront) integrator, after checking that the recursive one gives
+/// the same floats: both call shadowTransmittance.
 Image renderOf(const Scene& scene) {
   const SceneGeometry geometry(scene, test::bruteForce());
-  return render(scene, geometry, test::exactSettings()).image;
+  RenderSettings settings = test::exactSettings();
+  settings.integrator = Integrator::Recursive;
+  const Image recursive = render(scene, geometry, settings).image;
+  settings.integrator = Integrator::Wavefront;
+  const Image wavefront = render(scene, geometry, settings).image;
+  EXPECT_EQ(wavefront.rgb, recursive.rgb) << "the two integrators differ";
+  return wavefront;
 }
 
 Material glassOf(glm::vec3 kt, bool transmissiveShadows) {

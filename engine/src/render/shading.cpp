@@ -180,6 +180,14 @@ glm::vec3 shadowTransmittance(const SceneGeometry& geometry, const ShadowQuery& 
       query.toPoint ? answer : geometry.accelerator().intersect(query.ray, query.tMin, query.tMax));
 }
 
+glm::vec3 shadowTransmittanceOccluded(const SceneGeometry& geometry, const ShadowQuery& query,
+                                      bool occluded, bool passThrough) {
+  if (!occluded) return glm::vec3(1.0f);
+  if (!passThrough) return glm::vec3(0.0f);
+  return throughSurfaces(geometry, query,
+                         geometry.accelerator().intersect(query.ray, query.tMin, query.tMax));
+}
+
 glm::vec3 shadowTransmittance(const SceneGeometry& geometry, const ShadowQuery& query,
                               bool passThrough) {
   if (!passThrough) return shadowBlocked(geometry, query) ? glm::vec3(0.0f) : glm::vec3(1.0f);

@@ -85,6 +85,10 @@ bool shadowsPassThrough(const Scene& scene);
 glm::vec3 shadowTransmittance(const SceneGeometry& geometry, const ShadowQuery& query,
                               const kdt::Hit& answer, bool passThrough);
 
+/// The same for a directional light's any-hit answer `occluded` (Accelerator::occludedAll).
+glm::vec3 shadowTransmittanceOccluded(const SceneGeometry& geometry, const ShadowQuery& query,
+                                      bool occluded, bool passThrough);
+
 /// The same, asking the accelerator: without `passThrough` exactly shadowBlocked's one query.
 glm::vec3 shadowTransmittance(const SceneGeometry& geometry, const ShadowQuery& query,
                               bool passThrough);

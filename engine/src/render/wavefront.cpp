@@ -16,7 +16,11 @@ glm::vec3 toGlm(kdt::Vec3 v) {
 
 WavefrontIntegrator::WavefrontIntegrator(const Scene& scene, const SceneGeometry& geometry,
                                          int maxDepth, RaySkipping skipping)
-    : scene_(scene), geometry_(geometry), maxDepth_(maxDepth), skipping_(skipping) {}
+    : scene_(scene),
+      geometry_(geometry),
+      maxDepth_(maxDepth),
+      skipping_(skipping),
+      passThrough_(shadowsPassThrough(scene)) {}
 
 void WavefrontIntegrator::trace(std::span<const kdt::Ray> primary, std::span<glm::vec3> radiance,
                                 RayCounts& counts, WavefrontBuffers& b) const {
@@ -111,15 +115,18 @@ void WavefrontIntegrator::resolveShadows(WavefrontBuffers& b) const {
   b.occluded.resize(all.size() - points);
   geometry_.accelerator().intersectAll(all.first(points), b.shadowHits);
   geometry_.accelerator().occludedAll(all.subspan(points), b.occluded);
-  b.blocked.assign(b.shadows.size(), 0);
+  b.through.assign(b.shadows.size(), glm::vec3(0.0f));
   for (std::size_t k = 0; k < points; ++k)
-    b.blocked[b.shadowOf[k]] =
-        shadowBlockedBy(geometry_, b.shadows[b.shadowOf[k]].query, b.shadowHits[k]);
+    b.through[b.shadowOf[k]] = shadowTransmittance(geometry_, b.shadows[b.shadowOf[k]].query,
+                                                   b.shadowHits[k], passThrough_);
   for (std::size_t k = points; k < all.size(); ++k)
-    b.blocked[b.shadowOf[k]] = b.occluded[k - points];
-  // A node's entries are consecutive and in light order, as the recursion adds them.
+    b.through[b.shadowOf[k]] = shadowTransmittanceOccluded(
+        geometry_, b.shadows[b.shadowOf[k]].query, b.occluded[k - points] != 0, passThrough_);
+  // A node's entries are consecutive and in light order, as the recursion adds them; the terms
+  // are weighted exactly as WhittedIntegrator::directLight weights them.
   for (std::size_t i = 0; i < b.shadows.size(); ++i)
-    if (!b.blocked[i]) b.nodes[b.shadows[i].node].lights += b.shadows[i].term;
+    if (b.through[i] != glm::vec3(0.0f))
+      b.nodes[b.shadows[i].node].lights += b.shadows[i].term * b.through[i];
 }
 
 void WavefrontIntegrator::evaluateNodes(WavefrontBuffers& b) const {

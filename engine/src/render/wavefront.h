@@ -39,7 +39,8 @@ struct WavefrontBuffers {
   /// A hit, waiting for its shadow answers and its children's radiance.
   struct Node {
     glm::vec3 local{0.0f};
-    glm::vec3 lights{0.0f};  ///< the unblocked light terms, summed in light order
+    glm::vec3 lights{
+        0.0f};  ///< the light terms times their shadow rays' transmittance, in light order
     glm::vec3 weight[2]{glm::vec3(0.0f), glm::vec3(0.0f)};
     std::uint32_t child[2]{0, 0};  ///< the children's slots in `radiance`
     std::uint32_t slot = 0;        ///< the slot of the ray that made this hit
@@ -65,7 +66,7 @@ struct WavefrontBuffers {
   std::vector<std::uint32_t> shadowOf;  ///< the `shadows` entry of each shadowQueries entry
   std::vector<kdt::Hit> shadowHits;
   std::vector<std::uint8_t> occluded;
-  std::vector<std::uint8_t> blocked;  ///< per `shadows` entry
+  std::vector<glm::vec3> through;  ///< per `shadows` entry: shadowTransmittance
 };
 
 class WavefrontIntegrator {
@@ -91,6 +92,7 @@ class WavefrontIntegrator {
   const SceneGeometry& geometry_;
   int maxDepth_;
   RaySkipping skipping_;
+  bool passThrough_;  ///< shadowsPassThrough(scene_)
 };
 
 }  // namespace kdtrace
