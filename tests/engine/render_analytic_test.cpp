@@ -21,26 +21,7 @@ void expectColour(glm::vec3 got, glm::vec3 want, const std::string& where, float
         << "), want (" << want.x << ", " << want.y << ", " << want.z << ")";
 }
 
-// The camera (0, h, 0) looks straight down with image-up = -z: pixel (x, y) sees the plane y = 0
-// at (h·sx, 0, -h·sy), sx = (2(x+.5)/W - 1)·tan(fovY/2)·W/H, sy = (1 - 2(y+.5)/H)·tan(fovY/2).
-struct TopDownCamera {
-  float height = 5.0f, fovY = 60.0f;
-  int size = 33;
-  Camera camera() const {
-    Camera c;
-    c.position = {0.0f, height, 0.0f};
-    c.lookAt = {0.0f, 0.0f, 0.0f};
-    c.up = {0.0f, 0.0f, -1.0f};
-    c.fovY = fovY;
-    c.width = c.height = size;
-    return c;
-  }
-  glm::vec3 groundPoint(int x, int y) const {
-    const double t = std::tan(fovY * M_PI / 360.0);
-    const double sx = (2.0 * (x + 0.5) / size - 1.0) * t, sy = (1.0 - 2.0 * (y + 0.5) / size) * t;
-    return {float(height * sx), 0.0f, float(-height * sy)};
-  }
-};
+using test::TopDownCamera;  // pixel (x, y) sees the plane y = 0 at groundPoint(x, y)
 
 Material phong(glm::vec3 ka, glm::vec3 kd, glm::vec3 ks, float shininess) {
   Material m = test::blackMaterial();

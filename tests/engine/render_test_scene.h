@@ -113,4 +113,48 @@ inline AcceleratorOptions bruteForce() {
   return o;
 }
 
+/// A Phong material with k_a = k_d and the given reflection and transmission weights.
+inline Material material(glm::vec3 kd, glm::vec3 ks, float shininess, glm::vec3 kr, glm::vec3 kt) {
+  Material m = blackMaterial();
+  m.ka = kd;
+  m.kd = kd;
+  m.ks = ks;
+  m.shininess = shininess;
+  m.kr = kr;
+  m.kt = kt;
+  return m;
+}
+
+/// A matte floor, a mirror with k_d = k_s = 0, a glass box with k_d = 0 but k_s > 0, a purely
+/// specular plate with shininess 0 (pow(0, 0) = 1: its highlight is never zero), a light of zero
+/// intensity and a light exactly in the floor's tangent plane.
+inline Scene mixedScene() {
+  Scene scene = emptyScene();
+  scene.ambient = glm::vec3(0.1f);
+  scene.background = {0.2f, 0.3f, 0.5f};
+  const int floor = addMaterial(
+      scene, material(glm::vec3(0.6f), glm::vec3(0.2f), 16.0f, glm::vec3(0.0f), glm::vec3(0.0f)));
+  const int mirror = addMaterial(scene, material(glm::vec3(0.0f), glm::vec3(0.0f), 32.0f,
+                                                 {0.9f, 0.6f, 0.3f}, glm::vec3(0.0f)));
+  const int glass = addMaterial(
+      scene, material(glm::vec3(0.0f), glm::vec3(0.5f), 64.0f, glm::vec3(0.05f), glm::vec3(0.9f)));
+  const int plate = addMaterial(
+      scene, material(glm::vec3(0.0f), glm::vec3(0.3f), 0.0f, glm::vec3(0.0f), glm::vec3(0.0f)));
+  addHorizontalSquare(scene, 0.0f, 6.0f, floor);
+  addQuad(scene, {-3.0f, 0.0f, -2.0f}, {3.0f, 0.0f, -2.5f}, {3.0f, 3.0f, -2.5f},
+          {-3.0f, 3.0f, -2.0f}, mirror);
+  addBox(scene, {0.3f, 0.0f, -0.5f}, {1.3f, 1.0f, 0.5f}, glass);
+  addQuad(scene, {-1.8f, 0.2f, 0.5f}, {-0.6f, 0.2f, 0.5f}, {-0.6f, 1.4f, 0.0f}, {-1.8f, 1.4f, 0.0f},
+          plate);
+  scene.lights.push_back(pointLight({2.0f, 4.0f, 3.0f}, {0.9f, 0.8f, 0.7f}));
+  scene.lights.push_back(pointLight({-3.0f, 2.0f, 2.0f}, {6.0f, 6.0f, 6.0f}, true));
+  scene.lights.push_back(pointLight({0.0f, 3.0f, 1.0f}, glm::vec3(0.0f)));
+  scene.lights.push_back(pointLight({4.0f, 0.0f, 4.0f}, glm::vec3(1.0f)));  // y = 0: tangent
+  scene.camera.position = {0.5f, 2.0f, 5.0f};
+  scene.camera.lookAt = {0.0f, 0.7f, 0.0f};
+  scene.camera.width = 48;
+  scene.camera.height = 36;
+  return scene;
+}
+
 }  // namespace kdtrace::test

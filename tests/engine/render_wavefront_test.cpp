@@ -29,6 +29,7 @@ using test::addBox;
 using test::addHorizontalSquare;
 using test::addMaterial;
 using test::addQuad;
+using test::material;
 
 std::string describe(const RenderSettings& s) {
   return "aa " + std::to_string(int(s.aa)) + ", spp " + std::to_string(s.spp) + ", threads " +
@@ -124,18 +125,6 @@ std::vector<RenderSettings> settingsMatrix(int width, int height) {
   return all;
 }
 
-Material material(glm::vec3 kd, glm::vec3 ks, float shininess, glm::vec3 kr, glm::vec3 kt) {
-  Material m = test::blackMaterial();
-  m.ka = kd;
-  m.kd = kd;
-  m.ks = ks;
-  m.shininess = shininess;
-  m.kr = kr;
-  m.kt = kt;
-  m.ior = 1.5f;
-  return m;
-}
-
 Light directional(glm::vec3 direction, glm::vec3 intensity) {
   Light l;
   l.type = Light::Type::Directional;
@@ -144,36 +133,12 @@ Light directional(glm::vec3 direction, glm::vec3 intensity) {
   return l;
 }
 
-/// A matte floor, a coloured mirror (k_d = k_s = 0), a glass box with a highlight, a specular
+/// test::mixedScene (a matte floor, a coloured mirror, a glass box with a highlight, a specular
 /// plate, point lights with and without falloff, a zero light, a light in the floor's tangent
-/// plane and a directional light: every kind of ray, skipped rays included.
+/// plane) and a directional light: every kind of ray, skipped rays included.
 Scene mixedScene() {
-  Scene scene = test::emptyScene();
-  scene.ambient = glm::vec3(0.1f);
-  scene.background = {0.2f, 0.3f, 0.5f};
-  const int floor = addMaterial(
-      scene, material(glm::vec3(0.6f), glm::vec3(0.2f), 16.0f, glm::vec3(0.0f), glm::vec3(0.0f)));
-  const int mirror = addMaterial(scene, material(glm::vec3(0.0f), glm::vec3(0.0f), 32.0f,
-                                                 {0.9f, 0.6f, 0.3f}, glm::vec3(0.0f)));
-  const int glass = addMaterial(
-      scene, material(glm::vec3(0.0f), glm::vec3(0.5f), 64.0f, glm::vec3(0.05f), glm::vec3(0.9f)));
-  const int plate = addMaterial(
-      scene, material(glm::vec3(0.0f), glm::vec3(0.3f), 0.0f, glm::vec3(0.0f), glm::vec3(0.0f)));
-  addHorizontalSquare(scene, 0.0f, 6.0f, floor);
-  addQuad(scene, {-3.0f, 0.0f, -2.0f}, {3.0f, 0.0f, -2.5f}, {3.0f, 3.0f, -2.5f},
-          {-3.0f, 3.0f, -2.0f}, mirror);
-  addBox(scene, {0.3f, 0.0f, -0.5f}, {1.3f, 1.0f, 0.5f}, glass);
-  addQuad(scene, {-1.8f, 0.2f, 0.5f}, {-0.6f, 0.2f, 0.5f}, {-0.6f, 1.4f, 0.0f}, {-1.8f, 1.4f, 0.0f},
-          plate);
-  scene.lights.push_back(test::pointLight({2.0f, 4.0f, 3.0f}, {0.9f, 0.8f, 0.7f}));
-  scene.lights.push_back(test::pointLight({-3.0f, 2.0f, 2.0f}, {6.0f, 6.0f, 6.0f}, true));
-  scene.lights.push_back(test::pointLight({0.0f, 3.0f, 1.0f}, glm::vec3(0.0f)));
-  scene.lights.push_back(test::pointLight({4.0f, 0.0f, 4.0f}, glm::vec3(1.0f)));  // tangent
+  Scene scene = test::mixedScene();
   scene.lights.push_back(directional({-0.3f, -1.0f, -0.4f}, glm::vec3(0.4f)));
-  scene.camera.position = {0.5f, 2.0f, 5.0f};
-  scene.camera.lookAt = {0.0f, 0.7f, 0.0f};
-  scene.camera.width = 48;
-  scene.camera.height = 36;
   return scene;
 }
 
