@@ -67,7 +67,6 @@ class SceneGeometry {
   kdt::Triangle triangle(std::uint32_t prim) const;
 
  private:
-  glm::vec3 local(glm::vec3 world) const { return world - origin_; }
   /// The interpolated normal `normal` bent by material `m`'s normal map at `uv` (unit; `fallback`
   /// where the result has no direction).
   glm::vec3 perturbedNormal(const Material& m, glm::vec2 uv, glm::vec3 tangent, float handedness,

@@ -115,16 +115,16 @@ SceneGeometry::SceneGeometry(const Scene& scene, const AcceleratorOptions& optio
 }
 
 Camera SceneGeometry::toLocal(Camera camera) const {
-  camera.position = local(camera.position);
-  camera.lookAt = local(camera.lookAt);
+  camera.position = toLocal(camera.position);
+  camera.lookAt = toLocal(camera.lookAt);
   return camera;
 }
 
 kdt::Triangle SceneGeometry::triangle(std::uint32_t prim) const {
   const Mesh& mesh = scene_.meshes[meshOfPrim_.at(prim)];
   const glm::uvec3 t = mesh.triangles[prim - firstPrim_[meshOfPrim_[prim]]];
-  return {toKdt(local(mesh.positions[t.x])), toKdt(local(mesh.positions[t.y])),
-          toKdt(local(mesh.positions[t.z]))};
+  return {toKdt(toLocal(mesh.positions[t.x])), toKdt(toLocal(mesh.positions[t.y])),
+          toKdt(toLocal(mesh.positions[t.z]))};
 }
 
 SurfaceHit SceneGeometry::surface(const kdt::Hit& hit) const {
@@ -135,8 +135,8 @@ SurfaceHit SceneGeometry::surface(const kdt::Hit& hit) const {
   const Mesh& mesh = scene_.meshes[s.mesh];
   s.material = &scene_.materials[std::size_t(mesh.material)];
   const glm::uvec3 idx = mesh.triangles[s.triangle];
-  const glm::vec3 p0 = local(mesh.positions[idx.x]), p1 = local(mesh.positions[idx.y]),
-                  p2 = local(mesh.positions[idx.z]);
+  const glm::vec3 p0 = toLocal(mesh.positions[idx.x]), p1 = toLocal(mesh.positions[idx.y]),
+                  p2 = toLocal(mesh.positions[idx.z]);
   const float w = 1.0f - hit.u - hit.v;
 
   s.position = w * p0 + hit.u * p1 + hit.v * p2;
