@@ -12,7 +12,7 @@ packages=(
   libembree-dev
   xvfb xauth xdotool imagemagick libgl1-mesa-dri mesa-utils
   clang libclang-rt-14-dev
-  python3-matplotlib
+  python3-matplotlib time  # GNU time: peak memory in bench/whole_renders.sh
   libopenmpi-dev openmpi-bin
   assimp-testmodels  # real-world glTF/OBJ files: the corpus sweep (tests/cli) and fuzz seeds
 )
