@@ -1,5 +1,6 @@
 // The scene: one source of truth for the tracer and the viewer. Meshes are stored in world space
-// (object transforms are applied at load), so both renderers read the same triangles.
+// (object transforms are applied at load), so both renderers read the same triangles, except the
+// meshes that instances place: those are stored once, in object space (docs/instancing.md).
 #pragma once
 
 #include <cstdint>
@@ -91,6 +92,19 @@ struct Mesh {
   std::vector<glm::vec4> tangents;
   std::vector<glm::uvec3> triangles;
   int material = 0;  ///< index into Scene::materials
+  /// In object space and drawn only where Scene::instances place it; otherwise in world space and
+  /// drawn once, as it is.
+  bool instanced = false;
+};
+
+/// One placement of instanced meshes: Scene::meshes[firstMesh, firstMesh + meshCount), which all
+/// have Mesh::instanced set, drawn with objectToWorld applied. The map is affine (last row
+/// 0 0 0 1) and invertible; it may mirror and scale unevenly. Instances with the same mesh range
+/// share one acceleration structure.
+struct Instance {
+  std::uint32_t firstMesh = 0;
+  std::uint32_t meshCount = 1;
+  glm::mat4 objectToWorld{1.0f};
 };
 
 /// What rays that leave the scene see (docs/scene-format.md, "sky"). Cube faces follow the OpenGL
@@ -138,12 +152,24 @@ struct Scene {
   std::vector<Material> materials{Material{}};
   std::vector<Texture> textures;
   std::vector<Mesh> meshes;
+  std::vector<Instance> instances;
   RenderHints render;
   LoadStats loadStats;
 
+  /// Triangles stored: each mesh once, instanced or not.
   std::size_t triangleCount() const {
     std::size_t n = 0;
     for (const Mesh& m : meshes) n += m.triangles.size();
+    return n;
+  }
+  /// Triangles drawn: the non-instanced meshes' plus each instance's.
+  std::size_t drawnTriangleCount() const {
+    std::size_t n = 0;
+    for (const Mesh& m : meshes)
+      if (!m.instanced) n += m.triangles.size();
+    for (const Instance& i : instances)
+      for (std::uint32_t k = 0; k < i.meshCount; ++k)
+        n += meshes[std::size_t(i.firstMesh) + k].triangles.size();
     return n;
   }
 };

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "kdtrace/error.h"
+#include "kdtrace/scene_bounds.h"
 #include "shading/texture_sampling.h"
 
 namespace kdtrace {
@@ -72,14 +73,9 @@ glm::vec3 SceneGeometry::perturbedNormal(const Material& m, glm::vec2 uv, glm::v
 }
 
 glm::vec3 sceneOrigin(const Scene& scene) {
-  glm::vec3 lo(std::numeric_limits<float>::infinity()), hi(-lo);
-  for (const Mesh& mesh : scene.meshes)
-    for (const glm::vec3& p : mesh.positions)
-      if (std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z)) {
-        lo = glm::min(lo, p);
-        hi = glm::max(hi, p);
-      }
-  if (!(lo.x <= hi.x)) return glm::vec3(0.0f);  // no finite vertex
+  const Bounds bounds = worldBounds(scene);
+  if (bounds.empty()) return glm::vec3(0.0f);  // no finite vertex
+  const glm::vec3 lo = bounds.lo, hi = bounds.hi;
   // In double: the centre and extent of bounds near the float range must not overflow.
   const glm::dvec3 centre = 0.5 * (glm::dvec3(lo) + glm::dvec3(hi));
   const glm::dvec3 size = glm::dvec3(hi) - glm::dvec3(lo);

@@ -6,6 +6,7 @@
 
 #include "kdtrace/error.h"
 #include "kdtrace/image_io.h"
+#include "kdtrace/scene_bounds.h"
 #include "scene/referenced_file.h"
 
 namespace kdtrace {
@@ -27,14 +28,9 @@ int addTextureFile(Scene& scene, const std::filesystem::path& file, Texture::Wra
 }
 
 Camera framingCamera(const Scene& scene) {
-  glm::vec3 lo(std::numeric_limits<float>::infinity()), hi(-lo);
-  for (const Mesh& m : scene.meshes)
-    for (const glm::uvec3& t : m.triangles)
-      for (int k = 0; k < 3; ++k) {
-        lo = glm::min(lo, m.positions[t[k]]);
-        hi = glm::max(hi, m.positions[t[k]]);
-      }
-  if (!(lo.x <= hi.x)) lo = hi = glm::vec3(0.0f);  // nothing to frame
+  const Bounds bounds = worldBounds(scene);
+  glm::vec3 lo = bounds.lo, hi = bounds.hi;
+  if (bounds.empty()) lo = hi = glm::vec3(0.0f);  // nothing to frame
   const glm::vec3 centre = 0.5f * (lo + hi);
   const float radius = std::max(0.5f * glm::length(hi - lo), 1e-3f);
 
