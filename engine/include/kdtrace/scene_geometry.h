@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <utility>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -26,13 +27,18 @@ struct SurfaceHit {
   glm::vec3 pointError{0.0f};
   const Material* material = nullptr;
   std::uint32_t mesh = 0;
-  std::uint32_t triangle = 0;  ///< index within the mesh
-  std::uint32_t prim = 0;      ///< global triangle id (SceneGeometry::triangle)
+  std::uint32_t triangle = 0;              ///< index within the mesh
+  std::uint32_t prim = 0;                  ///< global triangle id (SceneGeometry::triangle)
+  std::uint32_t instance = kNotInstanced;  ///< index into Scene::instances, if instanced
+
+  static constexpr std::uint32_t kNotInstanced = 0xFFFFFFFFu;
 };
 
-/// Every mesh's triangles in mesh order, each vertex minus `origin`: the list (and so the triangle
-/// ids) SceneGeometry builds its accelerator on. With LoadOptions::keepDegenerate, a triangle-only
-/// OBJ's i-th face is id i.
+class InstancedAccelerator;
+
+/// Every non-instanced mesh's triangles in mesh order, each vertex minus `origin`: the list (and so
+/// the triangle ids) SceneGeometry builds its accelerator on, or with instances its flat part. With
+/// LoadOptions::keepDegenerate, a triangle-only OBJ's i-th face is id i.
 std::vector<kdt::Triangle> sceneTriangles(const Scene& scene, glm::vec3 origin = glm::vec3(0.0f));
 
 /// Where the geometry's coordinates are measured from. SceneLocal: from an origin near the scene's
@@ -61,12 +67,36 @@ class SceneGeometry {
   Camera toLocal(Camera camera) const;
 
   const Accelerator& accelerator() const { return *accelerator_; }
-  std::size_t triangleCount() const { return meshOfPrim_.size(); }
+  /// Triangles drawn: the ids run over [0, triangleCount()). Without instances, the scene's
+  /// triangles in mesh order; with instances the non-instanced ones first, then each instance's
+  /// (docs/instancing.md, "Triangle ids").
+  std::size_t triangleCount() const { return triangleCount_; }
   SurfaceHit surface(const kdt::Hit& hit) const;
-  /// The vertices of global triangle `prim`, as the accelerator has them.
+  /// The vertices of global triangle `prim` in local coordinates (an instanced one mapped by its
+  /// instance's transform, rounded once per coordinate).
   kdt::Triangle triangle(std::uint32_t prim) const;
 
  private:
+  /// The hit's attributes in the space of `mesh`'s positions minus `shift`, before any normal map;
+  /// `interpolated` and `tangent` are what the normal map bends.
+  struct Attributes {
+    SurfaceHit surface;
+    glm::vec3 interpolated;
+    glm::vec4 tangent{0.0f};
+  };
+  Attributes interpolate(std::uint32_t mesh, std::uint32_t triangle, const kdt::Hit& hit,
+                         glm::vec3 shift) const;
+  void applyNormalMap(Attributes& a) const;
+  /// The two-level set-up and its lookups (scene_geometry_instances.cpp).
+  void buildInstanced(const AcceleratorOptions& options);
+  SurfaceHit instancedSurface(const kdt::Hit& hit) const;
+  kdt::Triangle instancedTriangle(std::uint32_t prim) const;
+  /// Instance i's object-to-local map, in float as the tracer applies it.
+  void objectToLocal(std::uint32_t instance, glm::mat3& linear, glm::vec3& translation) const;
+  /// The mesh and its triangle that instance `instance`'s triangle `local` is.
+  std::pair<std::uint32_t, std::uint32_t> instancedTriangleOf(std::uint32_t instance,
+                                                              std::uint32_t local) const;
+
   /// The interpolated normal `normal` bent by material `m`'s normal map at `uv` (unit; `fallback`
   /// where the result has no direction).
   glm::vec3 perturbedNormal(const Material& m, glm::vec2 uv, glm::vec3 tangent, float handedness,
@@ -75,8 +105,12 @@ class SceneGeometry {
   const Scene& scene_;
   glm::vec3 origin_{0.0f};
   std::vector<std::uint32_t> meshOfPrim_;  ///< global triangle id -> mesh index
-  std::vector<std::uint32_t> firstPrim_;   ///< mesh index -> its first global triangle id
+  /// mesh index -> its first global triangle id; for an instanced mesh, its first id within its
+  /// mesh range
+  std::vector<std::uint32_t> firstPrim_;
+  std::size_t triangleCount_ = 0;
   std::unique_ptr<Accelerator> accelerator_;
+  const InstancedAccelerator* instanced_ = nullptr;  ///< accelerator_, when the scene has instances
 };
 
 }  // namespace kdtrace

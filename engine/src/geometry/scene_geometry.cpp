@@ -49,6 +49,26 @@ void validate(const Scene& scene) {
           t.z >= mesh.positions.size())
         throw InputError(where, "mesh '" + mesh.name + "' has a vertex index out of range");
   }
+  for (std::size_t i = 0; i < scene.instances.size(); ++i) {
+    const Instance& in = scene.instances[i];
+    const std::string what = "instance " + std::to_string(i);
+    if (in.meshCount == 0 || std::uint64_t(in.firstMesh) + in.meshCount > scene.meshes.size())
+      throw InputError(where, what + " places meshes that do not exist");
+    for (std::uint32_t m = in.firstMesh; m < in.firstMesh + in.meshCount; ++m)
+      if (!scene.meshes[m].instanced)
+        throw InputError(where, what + " places mesh '" + scene.meshes[m].name +
+                                    "', which is not marked instanced");
+    const glm::mat4& t = in.objectToWorld;
+    bool finite = true;
+    for (int c = 0; c < 4; ++c)
+      for (int r = 0; r < 4; ++r) finite = finite && std::isfinite(t[c][r]);
+    if (!finite) throw InputError(where, what + " has a transform that is not finite");
+    if (t[0][3] != 0.0f || t[1][3] != 0.0f || t[2][3] != 0.0f || t[3][3] != 1.0f)
+      throw InputError(where, what + " has a transform that is not affine");
+    const double det = glm::determinant(glm::dmat3(glm::mat3(t)));
+    if (!(std::fabs(det) > 0.0) || !std::isfinite(det))
+      throw InputError(where, what + " has a singular transform");
+  }
 }
 
 /// Normalises, or returns `fallback` when the vector has no direction (zero or non-finite length).
@@ -91,9 +111,11 @@ std::vector<kdt::Triangle> sceneTriangles(const Scene& scene, glm::vec3 origin) 
   std::vector<kdt::Triangle> triangles;
   triangles.reserve(scene.triangleCount());
   for (const Mesh& mesh : scene.meshes)
-    for (const glm::uvec3& t : mesh.triangles)
-      triangles.push_back({toKdt(mesh.positions[t.x] - origin), toKdt(mesh.positions[t.y] - origin),
-                           toKdt(mesh.positions[t.z] - origin)});
+    if (!mesh.instanced)
+      for (const glm::uvec3& t : mesh.triangles)
+        triangles.push_back({toKdt(mesh.positions[t.x] - origin),
+                             toKdt(mesh.positions[t.y] - origin),
+                             toKdt(mesh.positions[t.z] - origin)});
   return triangles;
 }
 
@@ -102,12 +124,17 @@ SceneGeometry::SceneGeometry(const Scene& scene, const AcceleratorOptions& optio
     : scene_(scene) {
   validate(scene);
   if (coordinates == Coordinates::SceneLocal) origin_ = sceneOrigin(scene);
-  meshOfPrim_.reserve(scene.triangleCount());
+  firstPrim_.resize(scene.meshes.size(), 0);
   for (std::uint32_t m = 0; m < scene.meshes.size(); ++m) {
-    firstPrim_.push_back(std::uint32_t(meshOfPrim_.size()));
+    if (scene.meshes[m].instanced) continue;
+    firstPrim_[m] = std::uint32_t(meshOfPrim_.size());
     meshOfPrim_.insert(meshOfPrim_.end(), scene.meshes[m].triangles.size(), m);
   }
-  accelerator_ = makeAccelerator(sceneTriangles(scene, origin_), options);
+  triangleCount_ = meshOfPrim_.size();
+  if (scene.instances.empty())
+    accelerator_ = makeAccelerator(sceneTriangles(scene, origin_), options);
+  else
+    buildInstanced(options);
 }
 
 Camera SceneGeometry::toLocal(Camera camera) const {
@@ -117,22 +144,26 @@ Camera SceneGeometry::toLocal(Camera camera) const {
 }
 
 kdt::Triangle SceneGeometry::triangle(std::uint32_t prim) const {
-  const Mesh& mesh = scene_.meshes[meshOfPrim_.at(prim)];
+  if (prim >= meshOfPrim_.size()) return instancedTriangle(prim);
+  const Mesh& mesh = scene_.meshes[meshOfPrim_[prim]];
   const glm::uvec3 t = mesh.triangles[prim - firstPrim_[meshOfPrim_[prim]]];
   return {toKdt(toLocal(mesh.positions[t.x])), toKdt(toLocal(mesh.positions[t.y])),
           toKdt(toLocal(mesh.positions[t.z]))};
 }
 
-SurfaceHit SceneGeometry::surface(const kdt::Hit& hit) const {
-  SurfaceHit s;
-  s.mesh = meshOfPrim_.at(hit.prim);
+SceneGeometry::Attributes SceneGeometry::interpolate(std::uint32_t meshIndex,
+                                                     std::uint32_t triangle, const kdt::Hit& hit,
+                                                     glm::vec3 shift) const {
+  Attributes a;
+  SurfaceHit& s = a.surface;
+  s.mesh = meshIndex;
   s.prim = hit.prim;
-  s.triangle = hit.prim - firstPrim_[s.mesh];
-  const Mesh& mesh = scene_.meshes[s.mesh];
+  s.triangle = triangle;
+  const Mesh& mesh = scene_.meshes[meshIndex];
   s.material = &scene_.materials[std::size_t(mesh.material)];
-  const glm::uvec3 idx = mesh.triangles[s.triangle];
-  const glm::vec3 p0 = toLocal(mesh.positions[idx.x]), p1 = toLocal(mesh.positions[idx.y]),
-                  p2 = toLocal(mesh.positions[idx.z]);
+  const glm::uvec3 idx = mesh.triangles[triangle];
+  const glm::vec3 p0 = mesh.positions[idx.x] - shift, p1 = mesh.positions[idx.y] - shift,
+                  p2 = mesh.positions[idx.z] - shift;
   const float w = 1.0f - hit.u - hit.v;
 
   s.position = w * p0 + hit.u * p1 + hit.v * p2;
@@ -142,21 +173,34 @@ SurfaceHit SceneGeometry::surface(const kdt::Hit& hit) const {
   // fallback keeps a hand-made Hit on a degenerate one from producing NaN.
   s.geometricNormal = unitOr(glm::cross(p1 - p0, p2 - p0), glm::vec3(0.0f, 0.0f, 1.0f));
   s.shadingNormal = s.geometricNormal;
-  glm::vec3 interpolated = s.geometricNormal;
+  a.interpolated = s.geometricNormal;
   if (!mesh.normals.empty()) {
-    interpolated =
+    a.interpolated =
         w * mesh.normals[idx.x] + hit.u * mesh.normals[idx.y] + hit.v * mesh.normals[idx.z];
-    s.shadingNormal = unitOr(interpolated, s.geometricNormal);
+    s.shadingNormal = unitOr(a.interpolated, s.geometricNormal);
   }
   if (!mesh.uvs.empty())
     s.uv = w * mesh.uvs[idx.x] + hit.u * mesh.uvs[idx.y] + hit.v * mesh.uvs[idx.z];
-  if (s.material->normalTexture >= 0) {
-    const glm::vec4 t =
+  if (s.material->normalTexture >= 0)
+    a.tangent =
         w * mesh.tangents[idx.x] + hit.u * mesh.tangents[idx.y] + hit.v * mesh.tangents[idx.z];
-    s.shadingNormal = perturbedNormal(*s.material, s.uv, glm::vec3(t), t.w < 0.0f ? -1.0f : 1.0f,
-                                      interpolated, s.shadingNormal);
-  }
-  return s;
+  return a;
+}
+
+void SceneGeometry::applyNormalMap(Attributes& a) const {
+  SurfaceHit& s = a.surface;
+  if (s.material->normalTexture < 0) return;
+  s.shadingNormal =
+      perturbedNormal(*s.material, s.uv, glm::vec3(a.tangent), a.tangent.w < 0.0f ? -1.0f : 1.0f,
+                      a.interpolated, s.shadingNormal);
+}
+
+SurfaceHit SceneGeometry::surface(const kdt::Hit& hit) const {
+  if (hit.prim >= meshOfPrim_.size()) return instancedSurface(hit);
+  const std::uint32_t mesh = meshOfPrim_[hit.prim];
+  Attributes a = interpolate(mesh, hit.prim - firstPrim_[mesh], hit, origin_);
+  applyNormalMap(a);
+  return a.surface;
 }
 
 }  // namespace kdtrace
