@@ -46,7 +46,7 @@ class BoxTree {
   template <typename Visit>
   void traverse(const Ray& ray, float tMin, float tMax, Visit&& visit) const {
     using V = std::remove_reference_t<Visit>;
-    walk(ray, tMin, tMax, &visit,
+    walk(ray, tMin, tMax, const_cast<void*>(static_cast<const void*>(&visit)),
          [](void* f, std::uint32_t id, float t) -> float { return (*static_cast<V*>(f))(id, t); });
   }
 
