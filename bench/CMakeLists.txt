@@ -3,11 +3,16 @@ find_package(embree 3 QUIET)
 
 file(GLOB BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 # aa_study.cpp is a program of its own (bench/report.sh): render time against error per AA pattern.
-list(FILTER BENCH_SOURCES EXCLUDE REGEX "/aa_study\\.cpp$")
+list(FILTER BENCH_SOURCES EXCLUDE REGEX "/(aa_study|instancing_study)\\.cpp$")
 add_executable(aa_study ${CMAKE_CURRENT_SOURCE_DIR}/aa_study.cpp)
 target_link_libraries(aa_study PRIVATE kdtrace_engine)
 kdtrace_warnings(aa_study)
 set_target_properties(aa_study PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+# instancing_study.cpp too (bench/instancing.sh): the two-level tracer against the flattened scene.
+add_executable(instancing_study ${CMAKE_CURRENT_SOURCE_DIR}/instancing_study.cpp)
+target_link_libraries(instancing_study PRIVATE kdtrace_engine)
+kdtrace_warnings(instancing_study)
+set_target_properties(instancing_study PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 if(NOT BENCH_SOURCES)
   return()
 endif()

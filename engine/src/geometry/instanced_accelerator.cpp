@@ -115,6 +115,9 @@ std::vector<std::pair<std::string, std::string>> InstancedAccelerator::statistic
       {"bottom-level triangles", std::to_string(unique)},
       {"top-level nodes", std::to_string(top_.nodeCount())},
       {"top-level leaf entries", std::to_string(top_.leafEntryCount())},
+      {"top-level memory (bytes per instance)",
+       std::to_string((top_.bytes() + instances_.size() * sizeof(InstanceLevel)) /
+                      std::max<std::size_t>(1, instances_.size()))},
       {"build time (s)", seconds}};
   if (flat_)
     for (auto& [key, value] : flat_->statistics()) out.emplace_back("flat " + key, value);
