@@ -8,7 +8,8 @@
 //
 // One line of key=value figures: the mesh's load time, the build time of each structure (the
 // scene's other work excluded), the fastest render of each, the images' difference (pixels whose
-// 8-bit sRGB value differs, and the largest difference) and the process's peak memory
+// 8-bit sRGB value differs, the largest difference, and the pixel-centre rays whose first hit is
+// another triangle) and the process's peak memory
 // (getrusage), which bench/instancing.sh compares between runs.
 #include <sys/resource.h>
 
@@ -128,6 +129,7 @@ int run(int argc, char** argv) {
   settings.height = int(opt["--height"]);
   settings.spp = int(opt["--spp"]);
   settings.threads = int(opt["--threads"]);
+  settings.aovs = opt["--flat"] != 0.0;  // the primary hits' ids, to compare with the flattened
   std::printf("instances=%d drawn_triangles=%zu unique_triangles=%zu load_s=%.3f build_s=%.3f",
               count, geometry.triangleCount(), scene.triangleCount(), load, build);
 
@@ -152,10 +154,13 @@ int run(int argc, char** argv) {
   std::printf(" render_s=%.3f rays=%llu", best, (unsigned long long)result.rays.total());
   if (flat) {
     const auto [pixels, worst] = difference(result.image, flatResult.image);
+    std::size_t ids = 0;
+    for (std::size_t i = 0; i < result.image.primId.size(); ++i)
+      ids += result.image.primId[i] != flatResult.image.primId[i];
     std::printf(
         " flat_render_s=%.3f flat_rays=%llu render_ratio=%.3f differing_pixels=%d "
-        "max_8bit_difference=%d",
-        bestFlat, (unsigned long long)flatResult.rays.total(), best / bestFlat, pixels, worst);
+        "max_8bit_difference=%d differing_primary_ids=%zu",
+        bestFlat, (unsigned long long)flatResult.rays.total(), best / bestFlat, pixels, worst, ids);
   }
   if (!out.empty()) writeImage(out, result.image);
   rusage usage{};
