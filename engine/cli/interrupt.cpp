@@ -8,6 +8,7 @@
 #include <cstring>
 #include <limits>
 
+#include "kdtrace/scene_geometry.h"
 #include "kdtree/geometry.h"
 
 namespace kdtrace::cli {
@@ -121,6 +122,7 @@ void FinishedTiles::keepOnly(Image& image) const {
     image.depth[i] = std::numeric_limits<float>::infinity();
     image.normal[i] = glm::vec3(0.0f);
     image.primId[i] = kdt::kNoHit;
+    image.instanceId[i] = SurfaceHit::kNotInstanced;
   }
 }
 

@@ -74,6 +74,7 @@ void paste(const ImagePart& p, Image& image) {
       image.depth[to] = p.pixels.depth[from];
       image.normal[to] = p.pixels.normal[from];
       image.primId[to] = p.pixels.primId[from];
+      image.instanceId[to] = p.pixels.instanceId[from];
     }
 }
 
@@ -96,6 +97,7 @@ void runMerge(const MergeArgs& args) {
     image.depth.assign(pixels, 0.0f);
     image.normal.assign(pixels, glm::vec3(0.0f));
     image.primId.assign(pixels, 0u);
+    image.instanceId.assign(pixels, 0u);
   }
   for (const ImagePart& p : parts) paste(p, image);
   writeImage(out, image);

@@ -33,6 +33,7 @@ void expectIdentical(const Image& a, const Image& b, const std::string& what) {
   for (std::size_t i = 0; i < a.depth.size(); ++i) {
     ASSERT_EQ(std::memcmp(&a.depth[i], &b.depth[i], sizeof(float)), 0) << what << " depth " << i;
     ASSERT_EQ(a.primId[i], b.primId[i]) << what << " id " << i;
+    ASSERT_EQ(a.instanceId[i], b.instanceId[i]) << what << " instance " << i;
   }
 }
 

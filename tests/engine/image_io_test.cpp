@@ -80,6 +80,7 @@ TEST_F(ImageIo, ExrRoundTripIsExactIncludingAovs) {
     image.depth.push_back(i == 3 ? std::numeric_limits<float>::infinity() : 0.1f * float(i));
     image.normal.push_back(glm::normalize(glm::vec3(float(i), 1.0f, -2.0f)));
     image.primId.push_back(i == 3 ? kdt::kNoHit : 16777217u + std::uint32_t(i));  // > 2^24
+    image.instanceId.push_back(i % 2 ? 0xFFFFFFFFu : 33554435u * std::uint32_t(i));
   }
   writeImage(dir_ / "out.exr", image);
   EXPECT_EQ(listing(), std::vector<std::string>{"out.exr"});
@@ -88,6 +89,7 @@ TEST_F(ImageIo, ExrRoundTripIsExactIncludingAovs) {
   EXPECT_EQ(back.depth, image.depth);
   EXPECT_EQ(back.normal, image.normal);
   EXPECT_EQ(back.primId, image.primId);
+  EXPECT_EQ(back.instanceId, image.instanceId);
 }
 
 TEST_F(ImageIo, FailedWriteLeavesNothingBehindAndNamesThePath) {

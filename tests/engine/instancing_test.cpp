@@ -167,6 +167,24 @@ TEST(Instancing, RenderMatchesTheFlattenedScene) {
   EXPECT_NEAR(double(ra.rays.total()), double(rb.rays.total()), 0.005 * double(rb.rays.total()));
 }
 
+TEST(Instancing, TheAovsNameTheInstanceOfEachFirstHit) {
+  const Scene scene = instancedScene(false);
+  const SceneGeometry geometry(scene);
+  RenderSettings settings = test::exactSettings(2);
+  settings.aovs = true;
+  const RenderResult r = render(scene, geometry, settings);
+  const std::uint32_t flat = std::uint32_t(geometry.triangleCount() - 4 * 320);
+  int instanced = 0;
+  for (std::size_t i = 0; i < r.image.primId.size(); ++i) {
+    const std::uint32_t id = r.image.primId[i];
+    const std::uint32_t expected =
+        (id == kdt::kNoHit || id < flat) ? SurfaceHit::kNotInstanced : (id - flat) / 320;
+    ASSERT_EQ(r.image.instanceId[i], expected) << "pixel " << i << " triangle " << id;
+    instanced += expected != SurfaceHit::kNotInstanced;
+  }
+  EXPECT_GT(instanced, 50);
+}
+
 TEST(Instancing, BadInstancesAreRefusedWithTheirIndex) {
   const auto refused = [](Scene scene, const std::string& what) {
     try {

@@ -120,6 +120,7 @@ TEST(ProgressiveRender, CropAndAovsMatchTheOneShotRender) {
     const Image passes = progressive(scene, geometry, s, {2});
     expectBitIdentical(passes, oneShot, describe(s, {2}) + ", crop");
     EXPECT_EQ(passes.primId, oneShot.primId);
+    EXPECT_EQ(passes.instanceId, oneShot.instanceId);
     EXPECT_EQ(std::memcmp(passes.depth.data(), oneShot.depth.data(), passes.depth.size() * 4), 0);
   }
 }

@@ -53,7 +53,8 @@ struct RenderSettings {
   int threads = 0;   ///< 0: all hardware threads
   std::uint64_t seed = 0;
   int tileSize = 32;
-  bool aovs = false;  ///< also fill Image::depth, normal and primId (one more primary ray/pixel)
+  /// Also fill Image::depth, normal, primId and instanceId (one more primary ray per pixel).
+  bool aovs = false;
   /// Empty: the whole image. Otherwise only the tiles meeting this rectangle are rendered (clipped
   /// to it) and every pixel outside stays 0: one work unit of a render farm (docs/cluster.md).
   TileRect crop{0, 0, 0, 0};
@@ -100,6 +101,9 @@ struct Image {
   std::vector<glm::vec3> normal;  ///< shading normal of the first hit (0 on a miss)
   std::vector<std::uint32_t>
       primId;  ///< global triangle id of the first hit (kdt::kNoHit on a miss)
+  /// Scene::instances index of the first hit (SurfaceHit::kNotInstanced on a miss or where the
+  /// hit mesh is not instanced).
+  std::vector<std::uint32_t> instanceId;
 
   glm::vec3& at(int x, int y) { return rgb[std::size_t(y) * width + x]; }
   const glm::vec3& at(int x, int y) const { return rgb[std::size_t(y) * width + x]; }

@@ -54,9 +54,9 @@ std::vector<std::uint8_t> pngPixels(const Image& image) {
 /// One EXR pixel in OpenImageIO's native layout for the spec's per-channel formats.
 struct ExrAovPixel {
   float r, g, b, z, nx, ny, nz;
-  std::uint32_t id;
+  std::uint32_t id, instance;
 };
-static_assert(sizeof(ExrAovPixel) == 32);
+static_assert(sizeof(ExrAovPixel) == 36);
 
 /// Where `image` lies in the picture: the EXR data window inside the display window.
 struct Frame {
@@ -66,7 +66,7 @@ struct Frame {
 void writeWithOiio(const std::filesystem::path& file, const Image& image, bool png,
                    const Frame& frame) {
   const bool aovs = !png && !image.depth.empty();
-  OIIO::ImageSpec spec(image.width, image.height, aovs ? 8 : 3,
+  OIIO::ImageSpec spec(image.width, image.height, aovs ? 9 : 3,
                        png ? OIIO::TypeDesc::UINT8 : OIIO::TypeDesc::FLOAT);
   spec.x = frame.x;
   spec.y = frame.y;
@@ -81,14 +81,15 @@ void writeWithOiio(const std::filesystem::path& file, const Image& image, bool p
     data = bytes.data();
     format = OIIO::TypeDesc::UINT8;
   } else if (aovs) {
-    spec.channelnames = {"R", "G", "B", "Z", "N.X", "N.Y", "N.Z", "id"};
-    spec.channelformats.assign(8, OIIO::TypeDesc::FLOAT);
-    spec.channelformats[7] = OIIO::TypeDesc::UINT32;
+    spec.channelnames = {"R", "G", "B", "Z", "N.X", "N.Y", "N.Z", "id", "instance"};
+    spec.channelformats.assign(9, OIIO::TypeDesc::FLOAT);
+    spec.channelformats[7] = spec.channelformats[8] = OIIO::TypeDesc::UINT32;
     spec.z_channel = 3;
     aovPixels.resize(image.rgb.size());
     for (std::size_t i = 0; i < image.rgb.size(); ++i) {
       const glm::vec3 c = image.rgb[i], n = image.normal[i];
-      aovPixels[i] = {c.x, c.y, c.z, image.depth[i], n.x, n.y, n.z, image.primId[i]};
+      aovPixels[i] = {
+          c.x, c.y, c.z, image.depth[i], n.x, n.y, n.z, image.primId[i], image.instanceId[i]};
     }
     data = aovPixels.data();
     format = OIIO::TypeDesc::UNKNOWN;  // native per-channel formats
@@ -160,12 +161,13 @@ void readAovs(OIIO::ImageInput& in, const RawImage& raw, const std::filesystem::
               Image& image) {
   const int z = channelIndex(raw, "Z"), nx = channelIndex(raw, "N.X"),
             ny = channelIndex(raw, "N.Y"), nz = channelIndex(raw, "N.Z"),
-            id = channelIndex(raw, "id");
-  if (z < 0 || nx < 0 || ny < 0 || nz < 0 || id < 0) return;
+            id = channelIndex(raw, "id"), instance = channelIndex(raw, "instance");
+  if (z < 0 || nx < 0 || ny < 0 || nz < 0 || id < 0 || instance < 0) return;
   const std::size_t n = image.rgb.size();
   image.depth.resize(n);
   image.normal.resize(n);
   image.primId.resize(n);
+  image.instanceId.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
     const float* p = &raw.values[i * raw.channels];
     image.depth[i] = p[z];
@@ -174,6 +176,8 @@ void readAovs(OIIO::ImageInput& in, const RawImage& raw, const std::filesystem::
   // Read as float the id would be normalised by 2^32 - 1; read it in its own type.
   if (!in.read_image(0, 0, id, id + 1, OIIO::TypeDesc::UINT32, image.primId.data()))
     throw InputError(path.string(), "cannot read the id channel: " + in.geterror());
+  if (!in.read_image(0, 0, instance, instance + 1, OIIO::TypeDesc::UINT32, image.instanceId.data()))
+    throw InputError(path.string(), "cannot read the instance channel: " + in.geterror());
 }
 
 }  // namespace
@@ -221,6 +225,8 @@ Image windowOf(const Image& image, const TileRect& w) {
     out.depth.insert(out.depth.end(), image.depth.begin() + first, image.depth.begin() + last);
     out.normal.insert(out.normal.end(), image.normal.begin() + first, image.normal.begin() + last);
     out.primId.insert(out.primId.end(), image.primId.begin() + first, image.primId.begin() + last);
+    out.instanceId.insert(out.instanceId.end(), image.instanceId.begin() + first,
+                          image.instanceId.begin() + last);
   }
   return out;
 }
@@ -236,7 +242,7 @@ void writeImage(const std::filesystem::path& path, const Image& image) {
     throw InputError(path.string(), "image has no or inconsistent pixels");
   if (!image.depth.empty() &&
       (image.depth.size() != image.rgb.size() || image.normal.size() != image.rgb.size() ||
-       image.primId.size() != image.rgb.size()))
+       image.primId.size() != image.rgb.size() || image.instanceId.size() != image.rgb.size()))
     throw InputError(path.string(), "image has AOVs of inconsistent sizes");
   writeAtomically(path, image, ext == ".png", {0, 0, image.width, image.height});
 }

@@ -30,7 +30,7 @@ inline glm::vec3 tracePixelSample(const RenderSettings& settings, const CameraFr
   return integrator.trace(pixelSampleRay(settings, frame, x, y, s), 0, counts);
 }
 
-/// Depth, triangle id and shading normal of the pixel-centre ray, into `image`.
+/// Depth, triangle and instance ids and shading normal of the pixel-centre ray, into `image`.
 inline void tracePixelAovs(const CameraFrame& frame, const SceneGeometry& geometry, Image& image,
                            int x, int y, RayCounts& counts) {
   const std::size_t i = std::size_t(y) * std::size_t(image.width) + x;
@@ -40,7 +40,12 @@ inline void tracePixelAovs(const CameraFrame& frame, const SceneGeometry& geomet
       geometry.accelerator().intersect(ray, 0.0f, std::numeric_limits<float>::infinity());
   image.depth[i] = hit.t;
   image.primId[i] = hit.prim;
-  image.normal[i] = hit.valid() ? geometry.surface(hit).shadingNormal : glm::vec3(0.0f);
+  image.normal[i] = glm::vec3(0.0f);
+  image.instanceId[i] = SurfaceHit::kNotInstanced;
+  if (!hit.valid()) return;
+  const SurfaceHit surface = geometry.surface(hit);
+  image.normal[i] = surface.shadingNormal;
+  image.instanceId[i] = surface.instance;
 }
 
 }  // namespace kdtrace

@@ -264,6 +264,7 @@ ProgressiveRender::ProgressiveRender(const Scene& scene, const SceneGeometry& ge
     m.image.depth.assign(pixels, std::numeric_limits<float>::infinity());
     m.image.normal.assign(pixels, glm::vec3(0.0f));
     m.image.primId.assign(pixels, kdt::kNoHit);
+    m.image.instanceId.assign(pixels, SurfaceHit::kNotInstanced);
   }
   m.sum.assign(pixels, glm::vec3(0.0f));
   m.nextSum.assign(pixels, glm::vec3(0.0f));

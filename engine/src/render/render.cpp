@@ -93,6 +93,7 @@ RenderResult render(const Scene& scene, const SceneGeometry& geometry,
     image.depth.assign(pixels, std::numeric_limits<float>::infinity());
     image.normal.assign(pixels, glm::vec3(0.0f));
     image.primId.assign(pixels, kdt::kNoHit);
+    image.instanceId.assign(pixels, SurfaceHit::kNotInstanced);
   }
 
   const TileGrid grid = makeTileGrid(width, height, settings.tileSize);
