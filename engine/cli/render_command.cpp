@@ -47,10 +47,10 @@ void checkOutputPath(const std::filesystem::path& out) {
 
 /// Refuses, before anything is allocated, an image whose buffers would not fit in this machine's
 /// physical memory: 12 bytes/pixel of RGB, 3 (PNG) or 12 (EXR) more while writing, and with AOVs
-/// 20 bytes/pixel more plus the 32-byte interleaved EXR pixel written out.
+/// 24 bytes/pixel more plus the 36-byte interleaved EXR pixel written out.
 void checkImageMemory(int width, int height, bool aovs, bool exr) {
   const double pixels = double(width) * double(height);
-  const double needed = pixels * (12.0 + (exr ? 12.0 : 3.0) + (aovs ? 52.0 : 0.0));
+  const double needed = pixels * (12.0 + (exr ? 12.0 : 3.0) + (aovs ? 60.0 : 0.0));
   const double physical = double(::sysconf(_SC_PHYS_PAGES)) * double(::sysconf(_SC_PAGE_SIZE));
   if (physical > 0 && needed > physical) {
     char message[160];
