@@ -1,5 +1,6 @@
 #include <unistd.h>
 
+#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -62,22 +63,23 @@ void checkImageMemory(int width, int height, bool aovs, bool exr) {
   }
 }
 
-void printSummary(const Scene& scene, const SceneGeometry& geometry, const RenderResult& result,
-                  int threads, const RenderSettings& settings, const std::string& output) {
+void printSummary(const Scene& scene, double loadSeconds, const SceneGeometry& geometry,
+                  const RenderResult& result, int threads, const RenderSettings& settings,
+                  const std::string& output) {
   const RayCounts& r = result.rays;
   const float minWeight = settings.minWeight;
   const std::string minWeightNote =
       minWeight > 0.0f ? ", or of path weight below " + std::to_string(minWeight) : "";
   std::fprintf(
       stderr,
-      "scene:     %s\n"
+      "scene:     %s, loaded in %.3f s\n"
       "triangles: %zu (%zu degenerate dropped at load)\n"
       "warnings:  %zu at load\n"
       "accel:     %s, built in %.3f s\n"
       "render:    %dx%d, %.3f s on %d threads, %.2f Mrays/s, %s integrator\n"
       "rays:      %llu primary, %llu shadow, %llu reflection, %llu refraction\n"
       "skipped:   %llu shadow, %llu reflection, %llu refraction (could not change the image%s)\n",
-      scene.source.string().c_str(), geometry.triangleCount(),
+      scene.source.string().c_str(), loadSeconds, geometry.triangleCount(),
       scene.loadStats.degenerateTrianglesDropped, scene.loadStats.warnings.size(),
       geometry.accelerator().name().c_str(), geometry.accelerator().buildSeconds(),
       result.image.width, result.image.height, result.seconds, threads,
@@ -88,6 +90,9 @@ void printSummary(const Scene& scene, const SceneGeometry& geometry, const Rende
       static_cast<unsigned long long>(r.skipped.shadow),
       static_cast<unsigned long long>(r.skipped.reflection),
       static_cast<unsigned long long>(r.skipped.refraction), minWeightNote.c_str());
+  if (!scene.instances.empty())
+    std::fprintf(stderr, "instances: %zu, placing meshes of %zu stored triangles\n",
+                 scene.instances.size(), scene.triangleCount());
   std::printf("wrote %s\n", output.c_str());
 }
 
@@ -108,8 +113,9 @@ int finishInterrupted(const RenderArgs& args, RenderResult& result, const Finish
 }
 
 /// --time-limit: progressive passes; Ctrl-C keeps the finished passes only with --save-partial.
-int runTimed(const RenderArgs& args, const Scene& scene, const SceneGeometry& geometry,
-             const RenderSettings& settings, InterruptScope& interrupt) {
+int runTimed(const RenderArgs& args, const Scene& scene, double loadSeconds,
+             const SceneGeometry& geometry, const RenderSettings& settings,
+             InterruptScope& interrupt) {
   interrupt.renderStarts();
   TimedRender timed = renderForTime(scene, geometry, settings, args.timeLimit, &interrupt.flag());
   if (timed.result.cancelled && !args.savePartial) {
@@ -122,7 +128,7 @@ int runTimed(const RenderArgs& args, const Scene& scene, const SceneGeometry& ge
   }
   const int threads = settings.threads > 0 ? settings.threads
                                            : static_cast<int>(std::thread::hardware_concurrency());
-  printSummary(scene, geometry, timed.result, threads, settings, args.output);
+  printSummary(scene, loadSeconds, geometry, timed.result, threads, settings, args.output);
   std::fprintf(stderr, "samples:   %d per pixel%s of %d, in %d passes (--time-limit %g s)\n",
                timed.samplesDone, settings.aa == AaPattern::Adaptive ? " at most" : "",
                settings.spp, timed.passes, args.timeLimit);
@@ -146,7 +152,10 @@ int runRender(const RenderArgs& args) {
   }
   const std::filesystem::path scenePath =
       args.scene.empty() ? defaultScenePath() : std::filesystem::path(args.scene);
+  const auto loadStart = std::chrono::steady_clock::now();
   const Scene scene = loadScene(scenePath);
+  const double loadSeconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - loadStart).count();
   printLoadWarnings(scene);
   applyRenderHints(scene.render, args.given, settings);
   // With a time limit and no --spp the passes go on until the limit, whatever the scene suggests.
@@ -156,7 +165,7 @@ int runRender(const RenderArgs& args) {
   checkImageMemory(width, height, settings.aovs, exr);
   settings.crop = resolveWorkUnit(args.unit, width, height, settings.tileSize);
   const SceneGeometry geometry(scene, args.accel.options(args.settings.threads));
-  if (args.timeLimited) return runTimed(args, scene, geometry, settings, interrupt);
+  if (args.timeLimited) return runTimed(args, scene, loadSeconds, geometry, settings, interrupt);
 
   FinishedTiles tiles;
   Progress progress;
@@ -177,7 +186,7 @@ int runRender(const RenderArgs& args) {
 
   const int threads = settings.threads > 0 ? settings.threads
                                            : static_cast<int>(std::thread::hardware_concurrency());
-  printSummary(scene, geometry, result, threads, settings, out.string());
+  printSummary(scene, loadSeconds, geometry, result, threads, settings, out.string());
   // A Ctrl-C that came after the last tile did not stop the (complete) image from being written.
   return interrupt.interrupted() ? kInterruptedExitCode : 0;
 }
