@@ -167,6 +167,26 @@ TEST(Instancing, RenderMatchesTheFlattenedScene) {
   EXPECT_NEAR(double(ra.rays.total()), double(rb.rays.total()), 0.005 * double(rb.rays.total()));
 }
 
+TEST(Instancing, EmbreeBottomLevelsGiveTheKdTreesImage) {
+  if (!acceleratorAvailable(AcceleratorKind::Embree)) GTEST_SKIP() << "built without Embree";
+  const Scene scene = instancedScene(false);
+  AcceleratorOptions embree;
+  embree.kind = AcceleratorKind::Embree;
+  const SceneGeometry kd(scene), em(scene, embree);
+  EXPECT_NE(em.accelerator().name().find("two levels"), std::string::npos);
+  RenderSettings settings = test::exactSettings(2);
+  const RenderResult a = render(scene, kd, settings), b = render(scene, em, settings);
+  int differ = 0;
+  for (std::size_t i = 0; i < a.image.rgb.size(); ++i) {
+    const glm::vec3 d = glm::abs(a.image.rgb[i] - b.image.rgb[i]);
+    differ += std::max({d.x, d.y, d.z}) > 2.0f / 255.0f;
+  }
+  // Embree's own triangle test rounds t and the barycentrics differently.
+  std::cout << differ << " of " << a.image.rgb.size()
+            << " pixels differ from Embree's by more than 2/255\n";
+  EXPECT_LE(differ, int(a.image.rgb.size() / 50));
+}
+
 TEST(Instancing, TheAovsNameTheInstanceOfEachFirstHit) {
   const Scene scene = instancedScene(false);
   const SceneGeometry geometry(scene);
