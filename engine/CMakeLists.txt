@@ -27,6 +27,9 @@ target_link_libraries(kdtrace_engine
 target_compile_definitions(kdtrace_engine PUBLIC
   KDTRACE_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes")
 kdtrace_warnings(kdtrace_engine)
+# Scattered placements must be the same on every platform: no fused multiply-add (scatter.h).
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/src/scene/scatter.cpp
+                            PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 # Embree 3 is optional: `--accel embree` where it is found, refused (exit 2) where not. Only
 # geometry/embree_accelerator.cpp sees it.
 find_package(embree 3 QUIET)

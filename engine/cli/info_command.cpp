@@ -28,9 +28,12 @@ void printScene(const Scene& s) {
   std::printf("textures:   %zu\n", s.textures.size());
   std::printf("meshes:     %zu\n", s.meshes.size());
   for (const Mesh& m : s.meshes)
-    std::printf("  %-24s %8zu triangles %8zu vertices  material %s\n", m.name.c_str(),
-                m.triangles.size(), m.positions.size(), s.materials.at(m.material).name.c_str());
-  std::printf("triangles:  %zu\n", s.triangleCount());
+    std::printf("  %-24s %8zu triangles %8zu vertices  material %s%s\n", m.name.c_str(),
+                m.triangles.size(), m.positions.size(), s.materials.at(m.material).name.c_str(),
+                m.instanced ? "  (instanced)" : "");
+  std::printf("instances:  %zu\n", s.instances.size());
+  // Stored: each mesh once; drawn: what the instances make of them (the same without instances).
+  std::printf("triangles:  %zu stored, %zu drawn\n", s.triangleCount(), s.drawnTriangleCount());
   std::printf("degenerate triangles dropped: %zu\n", s.loadStats.degenerateTrianglesDropped);
   std::printf("meshes with computed normals: %zu\n", s.loadStats.normalsComputed);
   std::printf("load warnings: %zu\n", s.loadStats.warnings.size());

@@ -16,6 +16,7 @@
 #include "scene/gltf_accessor.h"
 #include "scene/gltf_convert.h"
 #include "scene/gltf_file_guard.h"
+#include "scene/gltf_instances.h"
 #include "scene/gltf_validate.h"
 #include "scene/mesh_file.h"
 #include "scene/referenced_file.h"
@@ -144,6 +145,8 @@ class Importer {
         if (!child[i]) roots.push_back(int(i));
     }
     for (int r : roots) visit(r, import_.transform);
+    placeGltfMeshes(
+        scene_, meshUses_, [this](int mesh, const glm::mat4& m) { addMesh(mesh, m); }, where_);
     if (skippedPrimitives_ > 0)
       warn(std::to_string(skippedPrimitives_) +
            " primitive(s) of points or lines skipped: they have no surface to trace");
@@ -162,7 +165,7 @@ class Importer {
     visited_[std::size_t(index)] = true;
     const tinygltf::Node& node = model_.nodes[std::size_t(index)];
     const glm::mat4 world = parent * nodeMatrix(node);
-    if (node.mesh >= 0) addMesh(node.mesh, world);
+    if (node.mesh >= 0) meshUses_.push_back({node.mesh, world});
     if (cameraAndLights_ && node.camera >= 0 && !cameraFound_) addCamera(node.camera, world);
     if (cameraAndLights_) addLight(node, world);
     for (int c : node.children) visit(c, world);
@@ -557,6 +560,7 @@ class Importer {
   bool cameraAndLights_;
   bool cameraFound_ = false;
   std::vector<bool> visited_;
+  std::vector<GltfMeshUse> meshUses_;  // in node order, added once the walk is done
   std::vector<int> materialMap_;
   std::size_t skippedPrimitives_ = 0;
 };

@@ -30,6 +30,12 @@ bool climbs(const fs::path& p) {
   return p.empty() || *p.begin() == "..";
 }
 
+/// `folder` made absolute; the empty folder (of a file named without one) is the working folder,
+/// which fs::absolute refuses to say.
+fs::path absoluteFolder(const fs::path& folder) {
+  return folder.empty() ? fs::current_path() : fs::absolute(folder);
+}
+
 }  // namespace
 
 std::string fileProblem(const fs::path& path) {
@@ -51,7 +57,7 @@ void requireRegularFile(const fs::path& path) {
 
 std::string escapeProblem(const fs::path& folder, const std::string& reference) {
   const fs::path ref(reference);
-  const fs::path root = fs::absolute(folder).lexically_normal();
+  const fs::path root = absoluteFolder(folder).lexically_normal();
   if (ref.is_absolute())
     return "is an absolute path; only paths inside the folder " + root.string() +
            " are read: refused";
@@ -72,7 +78,7 @@ fs::path resolveReference(const std::string& file, const std::string& label, con
   if (reach == Reach::InsideFolder)
     if (const std::string why = escapeProblem(folder, reference); !why.empty())
       throw InputError(file, what + " " + why);
-  const fs::path resolved = (fs::absolute(folder) / reference).lexically_normal();
+  const fs::path resolved = (absoluteFolder(folder) / reference).lexically_normal();
   if (const std::string why = fileProblem(resolved); !why.empty())
     throw InputError(file, what + ": " + why + ": " + resolved.string());
   return resolved;

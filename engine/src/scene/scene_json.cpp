@@ -2,24 +2,15 @@
 
 #include <nlohmann/json.hpp>
 
-#include <algorithm>
-#include <cmath>
 #include <fstream>
-#include <initializer_list>
 #include <map>
-#include <string_view>
-
-#include <glm/gtc/matrix_transform.hpp>
 
 #include "kdtrace/error.h"
 #include "scene/json_parts.h"
 #include "scene/json_reader.h"
-#include "scene/mesh_file.h"
-#include "scene/mesh_utils.h"
 #include "scene/procedural_texture.h"
 #include "scene/referenced_file.h"
 #include "scene/scene_assembly.h"
-#include "scene/shapes.h"
 
 namespace kdtrace {
 namespace {
@@ -165,134 +156,6 @@ void readMaterials(const Reader& r, Scene& scene, const json& j, const fs::path&
   }
 }
 
-glm::mat4 readRotation(const Reader& r, const json& j, const std::string& w) {
-  r.keys(j, w, {"axis", "angle", "euler"});
-  if (const json* e = find(j, "euler")) {
-    if (find(j, "axis") || find(j, "angle")) r.fail(w, "give either euler or axis + angle");
-    // Degrees about X, then Y, then Z (each about the fixed world axes).
-    const glm::vec3 deg = r.vec<3>(*e, w + ".euler");
-    glm::mat4 m(1.0f);
-    m = glm::rotate(m, glm::radians(deg.z), glm::vec3(0, 0, 1));
-    m = glm::rotate(m, glm::radians(deg.y), glm::vec3(0, 1, 0));
-    return glm::rotate(m, glm::radians(deg.x), glm::vec3(1, 0, 0));
-  }
-  const glm::vec3 axis = r.vec<3>(r.required(j, "axis", w), w + ".axis");
-  const float angle = r.number(r.required(j, "angle", w), w + ".angle");
-  if (!(glm::length(axis) > 0.0f)) r.fail(w + ".axis", "must not be zero");
-  return glm::rotate(glm::mat4(1.0f), glm::radians(angle), glm::normalize(axis));
-}
-
-/// translate · rotate · scale (scale applied first), or a row-major 4x4 "matrix".
-glm::mat4 readTransform(const Reader& r, const json& j, const std::string& w) {
-  r.keys(j, w, {"translate", "rotate", "scale", "matrix"});
-  if (const json* m = find(j, "matrix")) {
-    if (j.size() != 1) r.fail(w, "\"matrix\" cannot be combined with translate/rotate/scale");
-    if (!m->is_array() || m->size() != 4) r.fail(w + ".matrix", "expected 4 rows of 4 numbers");
-    glm::mat4 out;
-    for (int row = 0; row < 4; ++row) {
-      const glm::vec4 v = r.vec<4>((*m)[row], w + ".matrix[" + std::to_string(row) + "]");
-      for (int col = 0; col < 4; ++col) out[col][row] = v[col];
-    }
-    if (glm::vec4(out[0][3], out[1][3], out[2][3], out[3][3]) != glm::vec4(0, 0, 0, 1))
-      r.fail(w + ".matrix", "last row must be [0, 0, 0, 1] (affine transforms only)");
-    return out;
-  }
-  glm::mat4 out(1.0f);
-  if (const json* t = find(j, "translate"))
-    out = glm::translate(out, r.vec<3>(*t, w + ".translate"));
-  if (const json* rot = find(j, "rotate")) out = out * readRotation(r, *rot, w + ".rotate");
-  if (const json* s = find(j, "scale")) {
-    const glm::vec3 scale = r.numberOrVec3(*s, w + ".scale");
-    if (scale.x == 0.0f || scale.y == 0.0f || scale.z == 0.0f)
-      r.fail(w + ".scale", "must not be zero");
-    out = glm::scale(out, scale);
-  }
-  return out;
-}
-
-glm::mat4 readCheckedTransform(const Reader& r, const json& j, const std::string& w) {
-  const glm::mat4 m = readTransform(r, j, w);
-  const float det = glm::determinant(glm::mat3(m));
-  if (!(std::fabs(det) > 0.0f) || !std::isfinite(det)) r.fail(w, "transform is singular");
-  return m;
-}
-
-Mesh readShape(const Reader& r, const json& j, const std::string& w) {
-  const std::string shape = r.string(j["shape"], w + ".shape");
-  const auto positive = [&](float v, const std::string& key) {
-    if (!(v > 0.0f)) r.fail(w + "." + key, "must be positive");
-    return v;
-  };
-  if (shape == "sphere") {
-    r.keys(j, w, {"shape", "name", "material", "transform", "radius", "segments"});
-    const json* rad = find(j, "radius");
-    const float radius = rad ? positive(r.number(*rad, w + ".radius"), "radius") : 1.0f;
-    int segments = 32;
-    if (const json* s = find(j, "segments")) segments = r.integer(*s, w + ".segments");
-    if (segments < 3 || segments > 4096) r.fail(w + ".segments", "must be in [3, 4096]");
-    return makeSphere(radius, segments);
-  }
-  if (shape == "box") {
-    r.keys(j, w, {"shape", "name", "material", "transform", "size"});
-    const json* s = find(j, "size");
-    const glm::vec3 size = s ? r.numberOrVec3(*s, w + ".size") : glm::vec3(1.0f);
-    for (int i = 0; i < 3; ++i) positive(size[i], "size");
-    return makeBox(size);
-  }
-  if (shape == "plane") {
-    r.keys(j, w, {"shape", "name", "material", "transform", "size"});
-    const json* s = find(j, "size");
-    const glm::vec2 size = !s               ? glm::vec2(1.0f)
-                           : s->is_number() ? glm::vec2(r.number(*s, w + ".size"))
-                                            : r.vec<2>(*s, w + ".size");
-    positive(size.x, "size");
-    positive(size.y, "size");
-    return makePlane(size);
-  }
-  r.fail(w + ".shape", "unknown shape \"" + shape + "\" (sphere, box, plane)");
-}
-
-void readObject(const Reader& r, Scene& scene, const json& j, const std::string& w,
-                const std::map<std::string, int>& materials, const fs::path& folder,
-                const LoadOptions& options) {
-  if (!j.is_object()) r.fail(w, "expected an object, got " + std::string(j.type_name()));
-  const bool isMesh = j.contains("mesh"), isShape = j.contains("shape");
-  const bool isTerrain = j.contains("terrain");
-  if (int(isMesh) + int(isShape) + int(isTerrain) != 1)
-    r.fail(w, "needs exactly one of \"mesh\", \"shape\" or \"terrain\"");
-  MeshImport import;
-  import.load = options;
-  if (const json* t = find(j, "transform"))
-    import.transform = readCheckedTransform(r, *t, w + ".transform");
-  if (const json* m = find(j, "material")) {
-    const std::string name = r.string(*m, w + ".material");
-    const auto it = materials.find(name);
-    if (it == materials.end()) r.fail(w + ".material", "unknown material \"" + name + "\"");
-    import.materialOverride = it->second;
-  }
-  std::string name;
-  if (const json* n = find(j, "name")) name = r.string(*n, w + ".name");
-  if (isMesh) {
-    r.keys(j, w, {"mesh", "name", "material", "transform"});
-    const std::string path = r.string(j["mesh"], w + ".mesh");
-    const fs::path file = resolveReference(r.file(), w + ".mesh", folder, path, Reach::Anywhere);
-    try {
-      appendMeshFile(scene, file, import);
-    } catch (const InputError& e) {
-      r.fail(w + ".mesh", e.what());
-    }
-    return;
-  }
-  if (isTerrain) r.keys(j, w, {"terrain", "name", "material", "transform"});
-  Mesh mesh = isTerrain ? jsonscene::readTerrain(r, j["terrain"], w + ".terrain", folder)
-                        : readShape(r, j, w);
-  if (!name.empty()) mesh.name = name;
-  mesh.material = std::max(0, import.materialOverride);
-  transformMesh(mesh, import.transform, r.file());
-  finishMesh(mesh, options, scene.loadStats, r.file());
-  scene.meshes.push_back(std::move(mesh));
-}
-
 }  // namespace
 
 Scene loadJsonScene(const fs::path& file, const LoadOptions& options) {
@@ -320,11 +183,8 @@ Scene loadJsonScene(const fs::path& file, const LoadOptions& options) {
   }
   std::map<std::string, int> materials{{"default", 0}};
   if (const json* m = find(root, "materials")) readMaterials(r, scene, *m, folder, materials);
-  const json& objects = r.required(root, "objects", "scene");
-  if (!objects.is_array()) r.fail("objects", "expected an array");
-  for (std::size_t i = 0; i < objects.size(); ++i)
-    readObject(r, scene, objects[i], "objects[" + std::to_string(i) + "]", materials, folder,
-               options);
+  jsonscene::readObjects(r, scene, r.required(root, "objects", "scene"), materials, folder,
+                         options);
   // Without a camera the scene is framed, as an OBJ or glTF file without one would be.
   const json* camera = find(root, "camera");
   scene.camera = camera ? readCamera(r, *camera) : framingCamera(scene);
