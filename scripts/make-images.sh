@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Makes the gallery's images in docs/images/ (docs/gallery.md): builds kdtrace and kdtrace-view,
-# renders each gallery scene in scenes/ (default, spotlight, bunny, helmet, landscape) with `kdtrace render`, and takes the viewer's OpenGL view of it
+# renders each gallery scene in scenes/ (default, spotlight, bunny, helmet, landscape, forest) with `kdtrace render`, and takes the viewer's OpenGL view of it
 # under Xvfb (key p with --dump-prefix, as scripts/viewer-e2e.sh does). Scenes whose assets
 # (../shared/assets) are missing are skipped with a message.
 # Usage: scripts/make-images.sh [BUILD_DIR] (default build/release); extra env: THREADS (0: all).
@@ -38,7 +38,7 @@ gl_view() {
   rm -rf "$work"
 }
 
-for name in default spotlight bunny helmet landscape; do
+for name in default spotlight bunny helmet landscape forest; do
   scene=scenes/$name.json
   if ! "$cli" info "$scene" >/dev/null 2>"$out/.err"; then
     echo "make-images: skipping $scene: $(head -1 "$out/.err")"
