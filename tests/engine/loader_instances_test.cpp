@@ -193,7 +193,7 @@ TEST(LoaderInstances, BadReferencesNameTheFileAndTheJsonPath) {
        R"({"name": "a", "shape": "box"}, {"name": "a", "shape": "plane"}, {"instance_of": "a"})",
        {"objects[2].instance_of", "\"a\" names 2 objects (objects[0] and objects[1])"}},
       {"material key",
-       R"({"name": "a", "shape": "box"}, {"instance_of": "a", "material": "red"})",
+       R"({"name": "a", "shape": "box"}, {"instance_of": "a", "material": "gold"})",
        {"objects[1]", "unknown key \"material\""}},
       {"two kinds", R"({"instance_of": "a", "shape": "box"})", {"objects[0]", "exactly one of"}},
       {"not a string", R"({"instance_of": 3})", {"objects[0].instance_of", "expected a string"}},

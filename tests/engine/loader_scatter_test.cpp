@@ -176,7 +176,9 @@ TEST(LoaderScatter, TheSurfaceIsTheOnObjectsWorldTrianglesInstancedOrNot) {
 TEST(LoaderScatter, BadScattersNameTheFileAndTheJsonPath) {
   const std::vector<std::pair<std::string, std::vector<std::string>>> cases = {
       {R"("count": 5, "max_slope": 0, "of": "marker", "on": "steep")",
-       {"objects[3].scatter", "placed 0 of 5 instances", "max_slope"}},
+       {"objects[3].scatter.max_slope", "no triangle of \"steep\" is within it"}},
+      {R"("count": 50, "max_slope": 10, "of": "marker", "on": "mostly steep")",
+       {"objects[3].scatter: placed ", " of 50 instances in 5000 attempts", "max_slope"}},
       {R"("count": 5, "of": "marker", "on": "nowhere")",
        {"objects[3].scatter.on", "no object is named \"nowhere\""}},
       {R"("count": 5, "of": "nothing", "on": "steep")",
@@ -197,10 +199,15 @@ TEST(LoaderScatter, BadScattersNameTheFileAndTheJsonPath) {
     dir.write("steep.obj", "v 0 0 0\nv 0 1 0\nv 0 0 1\nf 1 2 3\n");
     // A needle: its one triangle has no area (and is dropped as degenerate).
     dir.write("line.obj", "v 0 0 0\nv 1 0 0\nv 2 0 0\nf 1 2 3\n");
+    // A level triangle of area 0.0005 beside a vertical one of area 0.5.
+    dir.write("mostly.obj",
+              "v 0 0 0\nv 0 1 0\nv 0 0 1\nv 5 0 0\nv 5.01 0 0\nv 5 0 -0.1\n"
+              "f 1 2 3\nf 4 5 6\n");
     expectInputError(dir.write("scene.json", R"({"objects": [
       {"name": "steep", "mesh": "steep.obj"}, {"name": "line", "mesh": "line.obj"},
       {"name": "marker", "shape": "box"}, {"scatter": {)" +
-                                                 scatter + "}}]}"),
+                                                 scatter + R"(}},
+      {"name": "mostly steep", "mesh": "mostly.obj"}]})"),
                      fragments);
   }
 }

@@ -98,6 +98,10 @@ class ObjectReader {
       o.scatter = readScatter(r_, j["scatter"], w + ".scatter");
       return o;
     }
+    // Shapes check their keys with their parameters (readShape).
+    if (o.kind == Kind::Mesh) r_.keys(j, w, {"mesh", "name", "material", "transform"});
+    if (o.kind == Kind::Terrain) r_.keys(j, w, {"terrain", "name", "material", "transform"});
+    if (o.kind == Kind::InstanceOf) r_.keys(j, w, {"instance_of", "name", "transform"});
     if (const json* t = find(j, "transform"))
       o.transform = readCheckedTransform(r_, *t, w + ".transform");
     if (const json* m = find(j, "material")) {
@@ -107,16 +111,10 @@ class ObjectReader {
       o.material = it->second;
     }
     if (const json* n = find(j, "name")) o.name = r_.string(*n, w + ".name");
-    if (o.kind == Kind::Mesh) {
-      r_.keys(j, w, {"mesh", "name", "material", "transform"});
+    if (o.kind == Kind::Mesh)
       o.file = resolveReference(r_.file(), w + ".mesh", folder_, r_.string(j["mesh"], w + ".mesh"),
                                 Reach::Anywhere);
-    } else if (o.kind == Kind::Terrain) {
-      r_.keys(j, w, {"terrain", "name", "material", "transform"});
-    } else if (o.kind == Kind::InstanceOf) {
-      r_.keys(j, w, {"instance_of", "name", "transform"});
-      o.target = r_.string(j["instance_of"], w + ".instance_of");
-    }
+    if (o.kind == Kind::InstanceOf) o.target = r_.string(j["instance_of"], w + ".instance_of");
     return o;
   }
 
@@ -278,6 +276,8 @@ class ObjectReader {
     const std::size_t count = o.scatter.settings.count;
     if (placements.size() < count && !o.scatter.settings.maxSlopeDegrees)
       r_.fail(w + ".on", "\"" + o.scatter.on + "\" has no surface area to scatter on");
+    if (placements.empty())
+      r_.fail(w + ".max_slope", "no triangle of \"" + o.scatter.on + "\" is within it");
     if (placements.size() < count)
       r_.fail(w, "placed " + std::to_string(placements.size()) + " of " + std::to_string(count) +
                      " instances in " +

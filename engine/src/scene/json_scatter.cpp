@@ -9,7 +9,8 @@ ScatterObject readScatter(const Reader& r, const json& j, const std::string& w) 
   s.of = r.string(r.required(j, "of", w), w + ".of");
   s.on = r.string(r.required(j, "on", w), w + ".on");
   const int count = r.integer(r.required(j, "count", w), w + ".count");
-  if (count < 1 || count > 10'000'000) r.fail(w + ".count", "must be in [1, 10000000]");
+  // A million instances already take 64 MiB of transforms.
+  if (count < 1 || count > 1'000'000) r.fail(w + ".count", "must be in [1, 1000000]");
   s.settings.count = std::size_t(count);
   if (const json* v = find(j, "seed")) {
     const int seed = r.integer(*v, w + ".seed");

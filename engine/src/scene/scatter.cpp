@@ -87,10 +87,16 @@ std::vector<glm::mat4> scatterOnSurface(const ScatterSurface& surface,
   for (std::size_t t = 0; t < cumulative.size(); ++t)
     cumulative[t] = total += 0.5 * glm::length(triangleCross(surface, t));
   std::vector<glm::mat4> out;
-  if (!(total > 0.0)) return out;
-  out.reserve(settings.count);
   const double minCos = settings.maxSlopeDegrees ? portableCosDegrees(*settings.maxSlopeDegrees)
                                                  : -std::numeric_limits<double>::infinity();
+  // Nothing level enough: give up now rather than after count × attemptsPerPlacement attempts.
+  bool anyLevel = !settings.maxSlopeDegrees;
+  for (std::size_t t = 0; t < cumulative.size() && !anyLevel; ++t) {
+    const glm::dvec3 n = triangleCross(surface, t);
+    anyLevel = glm::length(n) > 0.0 && n.y / glm::length(n) >= minCos;
+  }
+  if (!(total > 0.0) || !anyLevel) return out;
+  out.reserve(settings.count);
   SplitMix64 rng(settings.seed);
   const std::size_t attempts = settings.count * settings.attemptsPerPlacement;
   for (std::size_t k = 0; k < attempts && out.size() < settings.count; ++k) {

@@ -41,8 +41,8 @@ class ScatterSurface {
 
 /// Up to `settings.count` placements T(p) · R_y · S(s): p uniform over the surface's area, R_y a
 /// uniform rotation about +Y (identity without `rotate`), s uniform in [scaleLo, scaleHi]. Fewer
-/// come back only when max_slope rejected too many attempts (count × attemptsPerPlacement in all)
-/// or the surface has no area.
+/// come back only when max_slope rejected too many attempts (count × attemptsPerPlacement in all),
+/// when no triangle is within max_slope (none), or when the surface has no area (none).
 std::vector<glm::mat4> scatterOnSurface(const ScatterSurface& surface,
                                         const ScatterSettings& settings);
 
