@@ -4,6 +4,7 @@
 
 #include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <string>
 #include <vector>
 
@@ -85,6 +86,42 @@ TEST(CliTiles, CropPartsWithAovsMergeToTheSingleRender) {
   const CliResult r = runCli("merge " + parts + "-o " + (d / "merged.exr").string());
   ASSERT_EQ(r.exitCode, 0) << r.output;
   expectIdentical(readImage(d / "single.exr"), readImage(d / "merged.exr"), "merged crops");
+}
+
+TEST(CliTiles, PartsOfAnInstancedSceneMergeToTheSingleRender) {
+  TempDir dir("tiles-instanced");
+  const auto& d = dir.path();
+  // Two-level tracing must not change what a part computes: a sphere placed five times, one of
+  // them mirrored, over a plane, with the instance AOV.
+  const auto scene = d / "instanced.json";
+  std::ofstream(scene) << R"({
+    "camera": {"position": [0, 3, 6], "look_at": [0, 0, 0], "fov_y": 45},
+    "lights": [{"type": "point", "position": [2, 5, 3], "intensity": 0.9}],
+    "materials": {"glass": {"kd": 0.1, "ks": 0.5, "kr": 0.1, "kt": 0.8, "ior": 1.5}},
+    "objects": [
+      {"shape": "plane", "size": 8},
+      {"name": "ball", "shape": "sphere", "radius": 0.5, "material": "glass",
+       "transform": {"translate": [0, 0.5, 0]}},
+      {"instance_of": "ball", "transform": {"translate": [1.2, 0.5, 0], "scale": [-1, 1, 1]}},
+      {"instance_of": "ball", "transform": {"translate": [-1.2, 0.5, 0], "scale": [1, 0.5, 2]}},
+      {"instance_of": "ball", "transform": {"translate": [0, 0.5, -1.5]}},
+      {"instance_of": "ball", "transform": {"translate": [0.6, 1.4, 0.4], "scale": 0.4}}]})";
+  const std::string args = "render " + scene.string() + kSize + " --aovs ";
+  ASSERT_EQ(runCli(args + "-o " + (d / "single.exr").string()).exitCode, 0);
+  std::string parts;
+  for (int i = 0; i < 3; ++i) {
+    const auto part = d / ("part" + std::to_string(i) + ".exr");
+    const CliResult r = runCli(args + "--tile " + std::to_string(i) + "/3 -o " + part.string());
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    parts += part.string() + " ";
+  }
+  const CliResult r = runCli("merge " + parts + "-o " + (d / "merged.exr").string());
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  const Image single = readImage(d / "single.exr");
+  expectIdentical(single, readImage(d / "merged.exr"), "merged instanced parts");
+  std::size_t instanced = 0;
+  for (std::uint32_t id : single.instanceId) instanced += id != 0xFFFFFFFFu;
+  EXPECT_GT(instanced, 500u) << "the spheres should cover part of the image";
 }
 
 TEST(CliTiles, MergeRefusesOverlapGapAndSizeMismatchNamingThePart) {
