@@ -1,7 +1,6 @@
 #include "view_projection.h"
 
 #include <algorithm>
-#include <limits>
 
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -16,14 +15,9 @@ glm::mat4 projectionMatrix(const Camera& camera, const DepthRange& depth) {
   return glm::perspective(glm::radians(camera.fovY), aspect, depth.nearPlane, depth.farPlane);
 }
 
-DepthRange depthRangeFor(const Scene& scene, const Camera& camera) {
-  glm::vec3 lo(std::numeric_limits<float>::max()), hi(-std::numeric_limits<float>::max());
-  for (const Mesh& mesh : scene.meshes)
-    for (const glm::vec3& p : mesh.positions) {
-      lo = glm::min(lo, p);
-      hi = glm::max(hi, p);
-    }
-  if (lo.x > hi.x) return {};
+DepthRange depthRangeFor(const Bounds& world, const Camera& camera) {
+  if (world.empty()) return {};
+  const glm::vec3 lo = world.lo, hi = world.hi;
   const glm::vec3 centre = 0.5f * (lo + hi);
   const float radius = 0.5f * glm::length(hi - lo) * 1.01f + 1e-3f;
   const float distance = glm::length(centre - camera.position);
@@ -32,6 +26,10 @@ DepthRange depthRangeFor(const Scene& scene, const Camera& camera) {
   // depth good enough for scenes seen from inside.
   const float nearPlane = std::max(distance - radius, farPlane * 1e-4f);
   return {nearPlane, farPlane};
+}
+
+DepthRange depthRangeFor(const Scene& scene, const Camera& camera) {
+  return depthRangeFor(worldBounds(scene), camera);
 }
 
 glm::vec2 projectToPixel(const Camera& camera, glm::vec3 world) {

@@ -6,6 +6,7 @@
 #include <glm/glm.hpp>
 
 #include "kdtrace/scene.h"
+#include "kdtrace/scene_bounds.h"
 
 namespace kdtrace::ui {
 
@@ -16,7 +17,9 @@ struct DepthRange {
 
 glm::mat4 viewMatrix(const Camera& camera);
 glm::mat4 projectionMatrix(const Camera& camera, const DepthRange& depth);
-/// Near and far planes that enclose the scene's bounding sphere as seen from the camera.
+/// Near and far planes that enclose the sphere around `world` (the scene's worldBounds, instances
+/// included) as seen from the camera; the default range for an empty box.
+DepthRange depthRangeFor(const Bounds& world, const Camera& camera);
 DepthRange depthRangeFor(const Scene& scene, const Camera& camera);
 /// Window coordinates of a world point, in the tracer's convention (y = 0 at the top row, pixel
 /// centres at half-integers).

@@ -56,5 +56,27 @@ TEST(ViewProjection, DepthRangeEnclosesTheScene) {
   EXPECT_GT(r.nearPlane, 0.0f);
 }
 
+TEST(ViewProjection, DepthRangeEnclosesInstancesAsPlaced) {
+  // The instanced mesh is stored at the origin, in object space; its copies lie far from it.
+  Scene s;
+  Mesh m;
+  m.positions = {{-1, -1, -1}, {1, 1, 1}, {1, -1, 0}};
+  m.triangles = {{0, 1, 2}};
+  m.instanced = true;
+  s.meshes.push_back(m);
+  const glm::mat4 far{{3, 0, 0, 0}, {0, -2, 0, 0}, {0, 0, 1, 0}, {5, 0, -80, 1}};
+  s.instances = {{0, 1, glm::mat4(1.0f)}, {0, 1, far}};
+  Camera c;
+  c.position = {0, 0, 10};
+  const DepthRange r = depthRangeFor(s, c);
+  for (const glm::mat4& placement : {glm::mat4(1.0f), far})
+    for (const glm::vec3& p : m.positions) {
+      const glm::vec3 w(placement * glm::vec4(p, 1.0f));
+      const float z = glm::dot(w - c.position, glm::normalize(c.lookAt - c.position));
+      EXPECT_GT(z, r.nearPlane) << w.x << "," << w.y << "," << w.z;
+      EXPECT_LT(z, r.farPlane) << w.x << "," << w.y << "," << w.z;
+    }
+}
+
 }  // namespace
 }  // namespace kdtrace::ui

@@ -44,7 +44,9 @@ struct PanelModel {
   std::string message;  ///< last save result or error
   // Shown only:
   std::string sceneName, accelerator;
-  std::size_t triangles = 0;
+  std::size_t triangles = 0;        ///< drawn: each instance's copy counts
+  std::size_t storedTriangles = 0;  ///< each mesh once
+  std::size_t instances = 0;
   double buildSeconds = 0.0;
   ViewState state = ViewState::Preview;
   std::optional<TraceProgress> progress;

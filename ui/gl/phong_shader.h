@@ -8,22 +8,39 @@ namespace kdtrace::ui {
 
 inline constexpr int kMaxGlLights = 16;
 
+/// Vertex attribute locations: per vertex (Mesh), then per copy (Placement, mesh_placements.h).
+inline constexpr unsigned kAttribPosition = 0, kAttribNormal = 1, kAttribUv = 2, kAttribTangent = 3;
+inline constexpr unsigned kAttribObjectToWorld = 4;  ///< a mat4: locations 4 to 7
+inline constexpr unsigned kAttribNormalMatrix = 8;   ///< a mat3: locations 8 to 10
+inline constexpr unsigned kAttribWinding = 11;
+
+// Normals (by A^-T) and tangents (by A) are moved and re-normalised per vertex, as the loaders'
+// transformMesh moves a placed object's (engine/src/scene/mesh_utils.h): a copy drawn here shades
+// as the same mesh flattened into world space. A mirror turns the bitangent w · cross(N, T), so it
+// flips w as well.
 inline constexpr const char* kPhongVertexShader = R"(#version 330 core
 layout(location = 0) in vec3 aPosition;
 layout(location = 1) in vec3 aNormal;
 layout(location = 2) in vec2 aUv;
 layout(location = 3) in vec4 aTangent;
+layout(location = 4) in mat4 aObjectToWorld;
+layout(location = 8) in mat3 aNormalMatrix;
+layout(location = 11) in float aWinding;
 uniform mat4 uViewProjection;
 out vec3 vPosition;
 out vec3 vNormal;
 out vec2 vUv;
 out vec4 vTangent;
+flat out float vWinding;
+vec3 unit(vec3 v) { return dot(v, v) > 0.0 ? normalize(v) : v; }  // zero: a mesh without tangents
 void main() {
-  vPosition = aPosition;  // meshes are in world space
-  vNormal = aNormal;
+  vec4 world = aObjectToWorld * vec4(aPosition, 1.0);  // the identity for non-instanced meshes
+  vPosition = world.xyz;
+  vNormal = unit(aNormalMatrix * aNormal);
   vUv = aUv;
-  vTangent = aTangent;
-  gl_Position = uViewProjection * vec4(aPosition, 1.0);
+  vTangent = vec4(unit(mat3(aObjectToWorld) * aTangent.xyz), aTangent.w * aWinding);
+  vWinding = aWinding;
+  gl_Position = uViewProjection * world;
 }
 )";
 
@@ -32,6 +49,7 @@ in vec3 vPosition;
 in vec3 vNormal;
 in vec2 vUv;
 in vec4 vTangent;
+flat in float vWinding;
 out vec4 fragColour;
 
 const int kMaxLights = 16;
@@ -80,8 +98,10 @@ vec3 shadingNormal() {
 void main() {
   vec3 dir = normalize(vPosition - uEye);
   vec3 shading = shadingNormal();
-  // With a normal map the triangle's side decides, as in the tracer: front faces are its winding's.
-  bool back = uHasNormalMap != 0 ? !gl_FrontFacing : dot(shading, dir) > 0.0;
+  // With a normal map the triangle's side decides, as in the tracer: front faces are its winding's,
+  // in object space (a mirrored copy's world winding is reversed).
+  bool front = gl_FrontFacing == (vWinding > 0.0);
+  bool back = uHasNormalMap != 0 ? !front : dot(shading, dir) > 0.0;
   vec3 n = back ? -shading : shading;
   // Only the side of the true surface matters below, so the sign of this normal does not.
   vec3 geometric = cross(dFdx(vPosition), dFdy(vPosition));

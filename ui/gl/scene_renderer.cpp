@@ -1,7 +1,6 @@
 #include "gl/scene_renderer.h"
 
 #include <algorithm>
-#include <cstddef>
 #include <cstdio>
 
 #include <glm/gtc/type_ptr.hpp>
@@ -13,36 +12,6 @@
 
 namespace kdtrace::ui {
 namespace {
-
-struct Vertex {
-  glm::vec3 position;
-  glm::vec3 normal;
-  glm::vec2 uv;
-  glm::vec4 tangent;  ///< Mesh::tangents, or zero (then no normal map reads it)
-};
-
-/// Interleaved vertices and indices. A mesh without normals is split into separate triangles with
-/// their face normal, which is what the tracer shades such a mesh with.
-void flatten(const Mesh& mesh, std::vector<Vertex>& vertices, std::vector<GLuint>& indices) {
-  auto uv = [&](std::size_t i) { return mesh.uvs.empty() ? glm::vec2(0.0f) : mesh.uvs[i]; };
-  auto tangent = [&](std::size_t i) {
-    return mesh.tangents.empty() ? glm::vec4(0.0f) : mesh.tangents[i];
-  };
-  if (!mesh.normals.empty()) {
-    for (std::size_t i = 0; i < mesh.positions.size(); ++i)
-      vertices.push_back({mesh.positions[i], mesh.normals[i], uv(i), tangent(i)});
-    for (const glm::uvec3& t : mesh.triangles) indices.insert(indices.end(), {t.x, t.y, t.z});
-    return;
-  }
-  for (const glm::uvec3& t : mesh.triangles) {
-    const glm::vec3 n = glm::normalize(glm::cross(mesh.positions[t.y] - mesh.positions[t.x],
-                                                  mesh.positions[t.z] - mesh.positions[t.x]));
-    for (unsigned v : {t.x, t.y, t.z}) {
-      indices.push_back(GLuint(vertices.size()));
-      vertices.push_back({mesh.positions[v], n, uv(v), tangent(v)});
-    }
-  }
-}
 
 GLint glWrap(Texture::Wrap wrap) {
   switch (wrap) {
@@ -74,46 +43,20 @@ GLuint uploadTexture(const Texture& t) {
 
 }  // namespace
 
-SceneRenderer::SceneRenderer(const Scene& scene)
-    : program_(kPhongVertexShader, kPhongFragmentShader), sky_(scene.sky) {
-  for (const Mesh& mesh : scene.meshes) {
-    std::vector<Vertex> vertices;
-    std::vector<GLuint> indices;
-    flatten(mesh, vertices, indices);
-    GpuMesh g;
-    g.material = mesh.material;
-    g.indices = GLsizei(indices.size());
-    glGenVertexArrays(1, &g.vao);
-    glBindVertexArray(g.vao);
-    glGenBuffers(1, &g.vbo);
-    glBindBuffer(GL_ARRAY_BUFFER, g.vbo);
-    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(vertices.size() * sizeof(Vertex)), vertices.data(),
-                 GL_STATIC_DRAW);
-    glGenBuffers(1, &g.ebo);
-    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, g.ebo);
-    glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(indices.size() * sizeof(GLuint)),
-                 indices.data(), GL_STATIC_DRAW);
-    const auto attribute = [](GLuint loc, GLint size, std::size_t offset) {
-      glEnableVertexAttribArray(loc);
-      glVertexAttribPointer(loc, size, GL_FLOAT, GL_FALSE, sizeof(Vertex),
-                            reinterpret_cast<const void*>(offset));
-    };
-    attribute(0, 3, offsetof(Vertex, position));
-    attribute(1, 3, offsetof(Vertex, normal));
-    attribute(2, 2, offsetof(Vertex, uv));
-    attribute(3, 4, offsetof(Vertex, tangent));
-    meshes_.push_back(g);
-  }
-  glBindVertexArray(0);
+SceneRenderer::SceneRenderer(const Scene& scene, CopyDraw copyDraw)
+    : program_(kPhongVertexShader, kPhongFragmentShader),
+      sky_(scene.sky),
+      copyDraw_(copyDraw),
+      world_(worldBounds(scene)) {
+  const std::vector<std::vector<Placement>> placements = meshPlacements(scene);
+  for (std::size_t m = 0; m < scene.meshes.size(); ++m)
+    if (!placements[m].empty())
+      meshes_.push_back(std::make_unique<GpuMesh>(scene.meshes[m], placements[m]));
   for (const Texture& t : scene.textures) textures_.push_back(uploadTexture(t));
 }
 
 SceneRenderer::~SceneRenderer() {
-  for (const GpuMesh& g : meshes_) {
-    glDeleteBuffers(1, &g.vbo);
-    glDeleteBuffers(1, &g.ebo);
-    glDeleteVertexArrays(1, &g.vao);
-  }
+  meshes_.clear();
   if (!textures_.empty()) glDeleteTextures(GLsizei(textures_.size()), textures_.data());
 }
 
@@ -160,8 +103,7 @@ void SceneRenderer::bindMap(int texture, const glm::mat3& uvTransform, int unit,
   glBindTexture(GL_TEXTURE_2D, mapped ? textures_[std::size_t(texture)] : 0);
 }
 
-void SceneRenderer::draw(const Scene& scene, const ShadingParams& params,
-                         const Camera& camera) const {
+void SceneRenderer::draw(const ShadingParams& params, const Camera& camera) const {
   glViewport(0, 0, camera.width, camera.height);
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LESS);
@@ -175,7 +117,7 @@ void SceneRenderer::draw(const Scene& scene, const ShadingParams& params,
   sky_.draw(camera);
   glEnable(GL_DEPTH_TEST);
   const glm::mat4 viewProjection =
-      projectionMatrix(camera, depthRangeFor(scene, camera)) * viewMatrix(camera);
+      projectionMatrix(camera, depthRangeFor(world_, camera)) * viewMatrix(camera);
   glUseProgram(program_.id());
   glUniformMatrix4fv(program_.uniform("uViewProjection"), 1, GL_FALSE,
                      glm::value_ptr(viewProjection));
@@ -185,13 +127,11 @@ void SceneRenderer::draw(const Scene& scene, const ShadingParams& params,
   glUniform1i(program_.uniform("uNormalMap"), 1);
   glUniform1i(program_.uniform("uEmissiveMap"), 2);
   setLights(params);
-  for (const GpuMesh& g : meshes_) {
-    const std::size_t mi = std::size_t(std::clamp(g.material, 0, int(params.materials.size()) - 1));
-    setMaterial(params.materials[mi]);
-    glBindVertexArray(g.vao);
-    glDrawElements(GL_TRIANGLES, g.indices, GL_UNSIGNED_INT, nullptr);
+  for (const std::unique_ptr<GpuMesh>& g : meshes_) {
+    const int last = int(params.materials.size()) - 1;
+    setMaterial(params.materials[std::size_t(std::clamp(g->material(), 0, last))]);
+    g->draw(copyDraw_);
   }
-  glBindVertexArray(0);
   glDisable(GL_DEPTH_TEST);
 }
 

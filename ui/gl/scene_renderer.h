@@ -1,14 +1,18 @@
 // The OpenGL preview of a scene: meshes and textures uploaded once, drawn each frame with the
-// current lights, materials and camera (which the panel may have edited).
+// current lights, materials and camera (which the panel may have edited). An instanced mesh is
+// uploaded once and drawn at all its placements by one instanced draw call (gl/gpu_mesh.h).
 #pragma once
 
+#include <memory>
 #include <vector>
 
 #include <epoxy/gl.h>
 
 #include "gl/gl_program.h"
+#include "gl/gpu_mesh.h"
 #include "gl/sky_pass.h"
 #include "kdtrace/scene.h"
+#include "kdtrace/scene_bounds.h"
 
 namespace kdtrace::ui {
 
@@ -23,20 +27,15 @@ struct ShadingParams {
 class SceneRenderer {
  public:
   /// Uploads the meshes and textures of `scene` (a current GL context is needed).
-  explicit SceneRenderer(const Scene& scene);
+  explicit SceneRenderer(const Scene& scene, CopyDraw copyDraw = CopyDraw::Instanced);
   ~SceneRenderer();
   SceneRenderer(const SceneRenderer&) = delete;
   SceneRenderer& operator=(const SceneRenderer&) = delete;
 
   /// Draws into the bound framebuffer, whose size is the camera's width × height.
-  void draw(const Scene& scene, const ShadingParams& params, const Camera& camera) const;
+  void draw(const ShadingParams& params, const Camera& camera) const;
 
  private:
-  struct GpuMesh {
-    GLuint vao = 0, vbo = 0, ebo = 0;
-    GLsizei indices = 0;
-    int material = 0;
-  };
   void setLights(const ShadingParams& params) const;
   void setMaterial(const Material& m) const;
   /// Binds Scene::textures[texture] (none for -1) to texture unit `unit` and sets the shader's
@@ -46,7 +45,9 @@ class SceneRenderer {
 
   GlProgram program_;
   SkyPass sky_;
-  std::vector<GpuMesh> meshes_;
+  CopyDraw copyDraw_;
+  Bounds world_;                                  ///< worldBounds of the scene, for the depth range
+  std::vector<std::unique_ptr<GpuMesh>> meshes_;  ///< those drawn at least once
   std::vector<GLuint> textures_;
 };
 

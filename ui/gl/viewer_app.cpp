@@ -60,7 +60,9 @@ ViewerApp::ViewerApp(GLFWwindow* window, Scene& scene, const SceneGeometry& geom
   panel_.params = &params_;
   panel_.settings = &options_.settings;
   panel_.sceneName = scene.source.filename().string();
-  panel_.triangles = geometry.triangleCount();
+  panel_.triangles = scene.drawnTriangleCount();
+  panel_.storedTriangles = scene.triangleCount();
+  panel_.instances = scene.instances.size();
   panel_.accelerator = geometry.accelerator().name();
   panel_.buildSeconds = geometry.accelerator().buildSeconds();
   panel_.liveMode = options_.live;
@@ -212,7 +214,7 @@ void ViewerApp::handleResize() {
 void ViewerApp::drawFrame() {
   const Camera camera = orbit_.camera(compositor_.width(), compositor_.height());
   compositor_.bindPreviewTarget();
-  renderer_.draw(scene_, params_, camera);
+  renderer_.draw(params_, camera);
   DisplayMode mode = DisplayMode::OpenGl;
   if (machine_.showsTrace())
     mode = panel_.compare == DisplayMode::OpenGl ? DisplayMode::Trace : panel_.compare;
