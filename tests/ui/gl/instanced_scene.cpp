@@ -93,20 +93,4 @@ void addNormalMap(Scene& scene) {
     if (m.material == 0) computeTangents(m);
 }
 
-Scene flattened(const Scene& scene) {
-  Scene flat = scene;
-  flat.meshes.clear();
-  flat.instances.clear();
-  for (const Mesh& m : scene.meshes)
-    if (!m.instanced) flat.meshes.push_back(m);
-  for (const Instance& instance : scene.instances)
-    for (std::uint32_t k = 0; k < instance.meshCount; ++k) {
-      Mesh copy = scene.meshes[std::size_t(instance.firstMesh) + k];
-      transformMesh(copy, instance.objectToWorld, "flattened instance");
-      copy.instanced = false;
-      flat.meshes.push_back(copy);
-    }
-  return flat;
-}
-
 }  // namespace kdtrace::ui

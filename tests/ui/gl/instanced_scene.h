@@ -1,6 +1,5 @@
 // Scenes built in code for the instancing tests and measurements: a lopsided blob (mirroring or
-// stretching it shows) placed by instances over a world-space ground plane, and the same scene
-// flattened, every copy moved into world space as a loader moves a placed object.
+// stretching it shows) placed by instances over a world-space ground plane.
 #pragma once
 
 #include <vector>
@@ -23,9 +22,5 @@ std::vector<glm::mat4> threePlacements();
 
 /// Gives `scene`'s material 0 a procedural normal map and the blob tangents.
 void addNormalMap(Scene& scene);
-
-/// Every instance's meshes copied and moved to world space (engine/src/scene/mesh_utils.h,
-/// transformMesh: normals by the inverse transpose, winding swapped under a mirror); no instances.
-Scene flattened(const Scene& scene);
 
 }  // namespace kdtrace::ui

@@ -93,10 +93,15 @@ int main(int argc, char** argv) {
   scene.camera.fovY = 60.0f;
   scene.camera.width = width;
   scene.camera.height = height;
-  std::printf("%s; %d instances of a %zu-triangle mesh (%zu triangles drawn), %dx%d, %d frames\n",
-              glRendererName().c_str(), instances, scene.meshes[0].triangles.size(),
-              scene.drawnTriangleCount(), width, height, frames);
-  measure(scene, CopyDraw::Instanced, frames, "instanced");
-  measure(scene, CopyDraw::OneCallPerCopy, frames, "one call per copy");
+  std::printf(
+      "%s; %d instances of a %zu-triangle, %zu-vertex mesh (%zu triangles drawn), %dx%d, "
+      "%d frames\n",
+      glRendererName().c_str(), instances, scene.meshes[0].triangles.size(),
+      scene.meshes[0].positions.size(), scene.drawnTriangleCount(), width, height, frames);
+  // Two rounds, alternating, so that neither way gets the quieter moment of a shared machine.
+  for (int round = 0; round < 2; ++round) {
+    measure(scene, CopyDraw::Instanced, frames, "instanced");
+    measure(scene, CopyDraw::OneCallPerCopy, frames, "one call per copy");
+  }
   return 0;
 }
