@@ -37,6 +37,9 @@ void flatten(const Mesh& mesh, std::vector<Vertex>& vertices, std::vector<GLuint
   }
 }
 
+// The per-instance attributes read the placements as tightly packed floats.
+static_assert(sizeof(glm::mat3) == 9 * sizeof(float) && sizeof(Placement) == 26 * sizeof(float));
+
 GLuint buffer(GLenum target, std::size_t bytes, const void* data) {
   GLuint id = 0;
   glGenBuffers(1, &id);
