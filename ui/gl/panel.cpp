@@ -16,12 +16,12 @@ bool colour(const char* label, glm::vec3& c) {
 }
 
 void drawStatus(PanelModel& m, PanelRequests& r) {
-  // One line either way: the panel's layout below stays where scripts/viewer-e2e.sh clicks.
+  ImGui::Text("%s: %zu triangles%s", m.sceneName.c_str(), m.triangles,
+              m.instances > 0 ? " drawn" : "");
+  // Only scenes with instances get the second line: the layout below stays where
+  // scripts/viewer-e2e.sh clicks on a scene without.
   if (m.instances > 0)
-    ImGui::Text("%s: %zu triangles drawn (%zu stored, %zu instances)", m.sceneName.c_str(),
-                m.triangles, m.storedTriangles, m.instances);
-  else
-    ImGui::Text("%s: %zu triangles", m.sceneName.c_str(), m.triangles);
+    ImGui::Text("%zu instances, %zu triangles stored", m.instances, m.storedTriangles);
   ImGui::Text("accelerator: %s (built in %.3f s)", m.accelerator.c_str(), m.buildSeconds);
   ImGui::Text("mode: %s", std::string(toString(m.state)).c_str());
   r.trace = ImGui::Button("Ray trace (x)");
