@@ -107,9 +107,12 @@ at_least "$p" 60 || fail "the drag did not return to OpenGL, or r did not reset 
 # 2. Only ambient and diffuse terms, no shadows (a convex object): the two renderers agree,
 #    untextured, with a bilinear-filtered diffuse texture, with a normal map, an emissive texture
 #    and a spot light (mapped_sphere.json), and lit by a spot light whose cone edge crosses the
-#    sphere (spot_sphere.json: the same glTF falloff in GLSL and in the tracer).
+#    sphere (spot_sphere.json: the same glTF falloff in GLSL and in the tracer), and with one
+#    textured, normal-mapped sphere placed three times by instances, turned, mirrored and stretched
+#    unevenly (instanced_spheres.json: instanced drawing against the two-level tracer).
 for flat in "$diffuse" "$project/tests/data/ui/textured_sphere.json" \
-  "$project/tests/data/ui/mapped_sphere.json" "$project/tests/data/ui/spot_sphere.json"; do
+  "$project/tests/data/ui/mapped_sphere.json" "$project/tests/data/ui/spot_sphere.json" \
+  "$project/tests/data/ui/instanced_spheres.json"; do
   rm -f "$work"/view-*.png "$work/traced.png"
   start_viewer "$flat" --width $W --height $H --threads 2 --no-panel \
     --dump-prefix "$work/view" --screenshot-on-trace-done "$work/traced.png"
