@@ -2,7 +2,8 @@
 // (what the viewer does) against one draw call per copy. Each frame is drawn into the viewer's
 // offscreen image and read back, which waits for the rasteriser to finish.
 // Usage: viewer_instancing_bench [INSTANCES [SEGMENTS [FRAMES [WIDTH HEIGHT]]]]
-// (defaults 10000 instances of a 72-segment sphere, 5040 triangles, 5 frames, 640x480).
+// (defaults 10000 instances of a 72-segment sphere, 5040 triangles, 5 frames, 640x480), or
+// viewer_instancing_bench SCENE.json [FRAMES] for a scene file from its own camera.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -18,6 +19,8 @@
 #include "gl/scene_renderer.h"
 #include "gl/view_compositor.h"
 #include "instanced_scene.h"
+#include "kdtrace/error.h"
+#include "kdtrace/scene_loader.h"
 #include "offscreen_gl.h"
 
 namespace {
@@ -72,12 +75,26 @@ void measure(const Scene& scene, CopyDraw mode, int frames, const char* label) {
   std::fflush(stdout);
 }
 
+/// The generated grid, seen from above its front row: every copy is inside the view or near it.
+Scene gridScene(int instances, int segments, int width, int height) {
+  Scene scene = instancedScene(lopsidedBlob(segments), grid(instances, 7));
+  const int side = int(std::ceil(std::sqrt(double(instances))));
+  scene.camera.position = {0.0f, 0.6f * float(side) + 4.0f, 8.0f};
+  scene.camera.lookAt = {0.0f, 0.0f, -1.2f * float(side)};
+  scene.camera.fovY = 60.0f;
+  scene.camera.width = width;
+  scene.camera.height = height;
+  return scene;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
-  const int instances = argc > 1 ? std::atoi(argv[1]) : 10000;
+  const bool file = argc > 1 && std::string(argv[1]).ends_with(".json");
+  const int instances = argc > 1 && !file ? std::atoi(argv[1]) : 10000;
   const int segments = argc > 2 ? std::atoi(argv[2]) : 72;
-  const int frames = argc > 3 ? std::max(1, std::atoi(argv[3])) : 5;
+  const int frames =
+      std::max(1, file ? (argc > 2 ? std::atoi(argv[2]) : 5) : (argc > 3 ? std::atoi(argv[3]) : 5));
   const int width = argc > 5 ? std::atoi(argv[4]) : 640,
             height = argc > 5 ? std::atoi(argv[5]) : 480;
   std::string why;
@@ -85,23 +102,22 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "viewer_instancing_bench: no OpenGL context: %s\n", why.c_str());
     return 77;
   }
-  Scene scene = instancedScene(lopsidedBlob(segments), grid(instances, 7));
-  const int side = int(std::ceil(std::sqrt(double(instances))));
-  // Above the front row, looking down the grid: every copy is inside the view or near it.
-  scene.camera.position = {0.0f, 0.6f * float(side) + 4.0f, 8.0f};
-  scene.camera.lookAt = {0.0f, 0.0f, -1.2f * float(side)};
-  scene.camera.fovY = 60.0f;
-  scene.camera.width = width;
-  scene.camera.height = height;
-  std::printf(
-      "%s; %d instances of a %zu-triangle, %zu-vertex mesh (%zu triangles drawn), %dx%d, "
-      "%d frames\n",
-      glRendererName().c_str(), instances, scene.meshes[0].triangles.size(),
-      scene.meshes[0].positions.size(), scene.drawnTriangleCount(), width, height, frames);
-  // Two rounds, alternating, so that neither way gets the quieter moment of a shared machine.
-  for (int round = 0; round < 2; ++round) {
-    measure(scene, CopyDraw::Instanced, frames, "instanced");
-    measure(scene, CopyDraw::OneCallPerCopy, frames, "one call per copy");
+  try {
+    const Scene scene = file ? loadScene(argv[1]) : gridScene(instances, segments, width, height);
+    std::printf(
+        "%s; %s: %zu meshes, %zu instances, %zu triangles stored, %zu drawn, %dx%d, %d "
+        "frames\n",
+        glRendererName().c_str(), file ? argv[1] : "grid", scene.meshes.size(),
+        scene.instances.size(), scene.triangleCount(), scene.drawnTriangleCount(),
+        scene.camera.width, scene.camera.height, frames);
+    // Two rounds, alternating, so that neither way gets the quieter moment of a shared machine.
+    for (int round = 0; round < 2; ++round) {
+      measure(scene, CopyDraw::Instanced, frames, "instanced");
+      measure(scene, CopyDraw::OneCallPerCopy, frames, "one call per copy");
+    }
+  } catch (const InputError& e) {
+    std::fprintf(stderr, "viewer_instancing_bench: %s\n", e.what());
+    return 2;
   }
   return 0;
 }
