@@ -70,25 +70,27 @@ Split bestSplit(const std::vector<std::uint32_t>& ids, const std::vector<Aabb>& 
 
 }  // namespace
 
-BoxTree::BoxTree(std::vector<Aabb> boxes, const BoxTreeConfig& config) : boxes_(std::move(boxes)) {
+BoxTree::BoxTree(std::vector<Aabb> boxes, const BoxTreeConfig& config) {
   std::vector<std::uint32_t> ids;
-  for (std::uint32_t i = 0; i < boxes_.size(); ++i)
-    if (!boxes_[i].empty()) {
+  for (std::uint32_t i = 0; i < boxes.size(); ++i)
+    if (!boxes[i].empty()) {
       ids.push_back(i);
-      bounds_.extend(boxes_[i]);
+      bounds_.extend(boxes[i]);
     }
   const double n = std::max<double>(1.0, double(ids.size()));
   const int maxDepth = config.maxDepth >= 0 ? config.maxDepth : int(8 + 1.3 * std::log2(n));
-  build(ids, bounds_, 0, config, std::min(maxDepth, detail::kStackSize - 4));
+  build(boxes, ids, bounds_, 0, config, std::min(maxDepth, detail::kStackSize - 4));
+  nodes_.shrink_to_fit();
+  entries_.shrink_to_fit();
 }
 
-void BoxTree::build(std::vector<std::uint32_t>& ids, const Aabb& cell, int depth,
-                    const BoxTreeConfig& config, int maxDepth) {
+void BoxTree::build(const std::vector<Aabb>& boxes, std::vector<std::uint32_t>& ids,
+                    const Aabb& cell, int depth, const BoxTreeConfig& config, int maxDepth) {
   const std::size_t index = nodes_.size();
   nodes_.push_back({});
   Split split;
   if (ids.size() > config.maxLeafBoxes && depth < maxDepth && cell.surfaceArea() > 0.0f)
-    split = bestSplit(ids, boxes_, cell, config);
+    split = bestSplit(ids, boxes, cell, config);
   if (split.axis < 0 || !(split.cost < config.visitCost * float(ids.size()))) {
     nodes_[index].axis = 3;
     nodes_[index].aboveOrCount = std::uint32_t(ids.size()) & ((1u << 30) - 1);
@@ -97,7 +99,7 @@ void BoxTree::build(std::vector<std::uint32_t>& ids, const Aabb& cell, int depth
     return;
   }
   // Below: the boxes whose start precedes the plane's edge; above: those whose end follows it.
-  const std::vector<Edge> edges = sortedEdges(ids, boxes_, split.axis);
+  const std::vector<Edge> edges = sortedEdges(ids, boxes, split.axis);
   std::vector<std::uint32_t> below, above;
   for (std::size_t i = 0; i < split.edge; ++i)
     if (!edges[i].end) below.push_back(edges[i].id);
@@ -108,16 +110,15 @@ void BoxTree::build(std::vector<std::uint32_t>& ids, const Aabb& cell, int depth
   Aabb cellBelow = cell, cellAbove = cell;
   cellBelow.hi[split.axis] = plane;
   cellAbove.lo[split.axis] = plane;
-  build(below, cellBelow, depth + 1, config, maxDepth);
+  build(boxes, below, cellBelow, depth + 1, config, maxDepth);
   nodes_[index].axis = std::uint32_t(split.axis);
   nodes_[index].aboveOrCount = std::uint32_t(nodes_.size());
   nodes_[index].split = plane;
-  build(above, cellAbove, depth + 1, config, maxDepth);
+  build(boxes, above, cellAbove, depth + 1, config, maxDepth);
 }
 
 std::size_t BoxTree::bytes() const {
-  return nodes_.size() * sizeof(Node) + entries_.size() * sizeof(std::uint32_t) +
-         boxes_.size() * sizeof(Aabb);
+  return nodes_.size() * sizeof(Node) + entries_.size() * sizeof(std::uint32_t);
 }
 
 void BoxTree::walk(const Ray& ray, float tMin, float tMax, void* context, VisitFn visit) const {

@@ -50,12 +50,11 @@ class BoxTree {
          [](void* f, std::uint32_t id, float t) -> float { return (*static_cast<V*>(f))(id, t); });
   }
 
-  std::size_t size() const { return boxes_.size(); }
   const Aabb& bounds() const { return bounds_; }
-  const std::vector<Aabb>& boxes() const { return boxes_; }
   std::size_t nodeCount() const { return nodes_.size(); }
   std::size_t leafEntryCount() const { return entries_.size(); }
-  /// Bytes of the nodes, the leaf entries and the boxes.
+  /// Bytes of the nodes and the leaf entries (the boxes are not kept after the build: a query
+  /// needs only the planes).
   std::size_t bytes() const;
 
  private:
@@ -71,12 +70,11 @@ class BoxTree {
   };
   using VisitFn = float (*)(void*, std::uint32_t, float);
   void walk(const Ray& ray, float tMin, float tMax, void* context, VisitFn visit) const;
-  void build(std::vector<std::uint32_t>& ids, const Aabb& cell, int depth,
-             const BoxTreeConfig& config, int maxDepth);
+  void build(const std::vector<Aabb>& boxes, std::vector<std::uint32_t>& ids, const Aabb& cell,
+             int depth, const BoxTreeConfig& config, int maxDepth);
 
   std::vector<Node> nodes_;
   std::vector<std::uint32_t> entries_;
-  std::vector<Aabb> boxes_;
   Aabb bounds_;
 };
 
