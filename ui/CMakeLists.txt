@@ -82,6 +82,13 @@ if(KDTRACE_BUILD_TESTS)
     add_test(NAME viewer_gl_tests COMMAND ${gl_launcher} $<TARGET_FILE:viewer_gl_tests>)
     set_tests_properties(viewer_gl_tests PROPERTIES TIMEOUT 300
                                                     SKIP_REGULAR_EXPRESSION "no OpenGL context")
+    if(KDTRACE_SANITIZE MATCHES "address")
+      # Mesa's driver, which libGL loads and unloads, leaves allocations that LeakSanitizer reports
+      # from an unloaded module, which no suppression can name; ASan and UBSan still check the
+      # test's own code.
+      set_property(TEST viewer_gl_tests PROPERTY ENVIRONMENT
+                   "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1:strict_string_checks=1")
+    endif()
 
     # The preview's frame time for many instances, instanced against one draw call per copy
     # (docs/viewer.md); a measurement, not a test.
