@@ -172,9 +172,11 @@ key x
 wait_file "$work/traced.png"
 mv "$work/traced.png" "$work/live-still.png"
 lines_before=$(grep -vc '^#' "$work/frames.tsv")
-xdotool mousemove --window "$wid" 100 100 sleep 0.05 mousedown 1
-for i in $(seq 40); do xdotool mousemove --window "$wid" $((100 + 2 * i)) $((100 + i / 2)) sleep 0.05; done
-xdotool mouseup 1
+# One xdotool process for the whole drag: one process per step costs tens of milliseconds each
+# on a loaded machine and would pace the drag, and so the frames counted, slower than 20 per second.
+steps=()
+for i in $(seq 80); do steps+=(mousemove --window "$wid" $((100 + i)) $((100 + i / 4)) sleep 0.025); done
+xdotool mousemove --window "$wid" 100 100 sleep 0.05 mousedown 1 "${steps[@]}" mouseup 1
 sleep 0.05
 key r
 wait_file "$work/traced.png"

@@ -51,8 +51,14 @@ void LiveJob::run(const Scene& scene, const SceneGeometry& geometry, RenderSetti
   finished_.store(true, std::memory_order_release);
 }
 
-void LiveJob::frame(const Scene& scene, const SceneGeometry& geometry, RenderSettings settings) {
-  const int width = settings.width, height = settings.height, d = std::max(task_.divisor, 1);
+void LiveJob::frame(const Scene& scene, const SceneGeometry& geometry,
+                    const RenderSettings& settings) {
+  if (traceCentres(scene, geometry, settings, std::max(task_.divisor, 1))) completed_ = true;
+}
+
+bool LiveJob::traceCentres(const Scene& scene, const SceneGeometry& geometry,
+                           RenderSettings settings, int d) {
+  const int width = settings.width, height = settings.height;
   settings.width = (width + d - 1) / d;
   settings.height = (height + d - 1) / d;
   settings.spp = 1;  // one sample: the pixel centre, whatever the pattern
@@ -60,14 +66,20 @@ void LiveJob::frame(const Scene& scene, const SceneGeometry& geometry, RenderSet
   RenderControl control;
   control.cancel = &cancel_;
   const RenderResult r = render(scene, geometry, settings, control);
-  if (r.cancelled) return;
+  if (r.cancelled) return false;
   publish({width, height, scaleUpNearest(r.image, d, width, height), d, 1, r.seconds, r.rays});
-  completed_ = true;
+  return true;
 }
 
 void LiveJob::refine(const Scene& scene, const SceneGeometry& geometry,
                      const RenderSettings& settings) {
   ProgressiveRender progressive(scene, geometry, settings);
+  // Adaptive sampling's first pass traces min(spp, 4) samples of every pixel at once
+  // (kdtrace/progressive.h): a full-resolution image of the pixel centres is shown first, within
+  // a 1-spp frame's time, and the passes replace it.
+  if (settings.aa == AaPattern::Adaptive && settings.spp > 1 &&
+      !traceCentres(scene, geometry, settings, 1))
+    return;
   RenderControl control;
   control.cancel = &cancel_;
   while (!progressive.finished()) {

@@ -55,7 +55,11 @@ class LiveJob {
 
  private:
   void run(const Scene& scene, const SceneGeometry& geometry, RenderSettings settings);
-  void frame(const Scene& scene, const SceneGeometry& geometry, RenderSettings settings);
+  void frame(const Scene& scene, const SceneGeometry& geometry, const RenderSettings& settings);
+  /// One sample per pixel at its centre, at 1/d of the resolution per side, published scaled up;
+  /// false when cancelled.
+  bool traceCentres(const Scene& scene, const SceneGeometry& geometry, RenderSettings settings,
+                    int d);
   void refine(const Scene& scene, const SceneGeometry& geometry, const RenderSettings& settings);
   void publish(LiveImage image);
 

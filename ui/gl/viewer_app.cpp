@@ -1,5 +1,6 @@
 #include "gl/viewer_app.h"
 
+#include <algorithm>
 #include <cstdio>
 
 #include <epoxy/gl.h>
@@ -21,16 +22,23 @@ ViewerApp& app(GLFWwindow* w) {
 }
 
 void keyCallback(GLFWwindow* w, int key, int, int action, int) {
+  app(w).requestRedraw();
   app(w).onKey(key, action);
 }
 void buttonCallback(GLFWwindow* w, int button, int action, int) {
+  app(w).requestRedraw();
   app(w).onMouseButton(button, action);
 }
 void cursorCallback(GLFWwindow* w, double x, double y) {
+  app(w).requestRedraw();
   app(w).onCursor(x, y);
 }
 void scrollCallback(GLFWwindow* w, double, double dy) {
+  app(w).requestRedraw();
   app(w).onScroll(dy);
+}
+void refreshCallback(GLFWwindow* w) {
+  app(w).requestRedraw();
 }
 
 std::vector<std::uint32_t> packed(const Image& image) {
@@ -56,6 +64,7 @@ ViewerApp::ViewerApp(GLFWwindow* window, Scene& scene, const SceneGeometry& geom
   glfwSetMouseButtonCallback(window_, buttonCallback);
   glfwSetCursorPosCallback(window_, cursorCallback);
   glfwSetScrollCallback(window_, scrollCallback);
+  glfwSetWindowRefreshCallback(window_, refreshCallback);
   for (const Material& m : scene.materials) panel_.originalTextures.push_back(m.diffuseTexture);
   panel_.params = &params_;
   panel_.settings = &options_.settings;
@@ -209,6 +218,7 @@ void ViewerApp::handleResize() {
   if (w <= 0 || h <= 0 || (w == compositor_.width() && h == compositor_.height())) return;
   if (machine_.showsTrace()) dispatch(ViewEvent::CameraMoved);
   compositor_.resize(w, h);
+  requestRedraw();
 }
 
 void ViewerApp::drawFrame() {
@@ -279,6 +289,13 @@ void ViewerApp::run() {
     if (quit_) break;
     pollTrace();
     pollLive();
+    // Live mode polls every 5 ms; a frame is drawn only when something changed (input, a new
+    // image, a dump), so that the OpenGL drawing (on the CPU with llvmpipe) leaves the cores to
+    // the tracer.
+    if (machine_.state() == ViewState::Live && redrawFrames_ == 0 && !dumpRequested_ &&
+        !screenshotDue_)
+      continue;
+    redrawFrames_ = std::max(redrawFrames_ - 1, 0);
 
     ImGui_ImplOpenGL3_NewFrame();
     ImGui_ImplGlfw_NewFrame();

@@ -46,6 +46,9 @@ class ViewerApp {
   void onMouseButton(int button, int action);
   void onCursor(double x, double y);
   void onScroll(double dy);
+  /// Something on screen may change: the next loop iterations draw frames (three: ImGui settles
+  /// hover and focus a frame or two after the input).
+  void requestRedraw() { redrawFrames_ = 3; }
 
  private:
   void dispatch(ViewEvent event);
@@ -78,6 +81,7 @@ class ViewerApp {
   LiveSchedule schedule_;
   std::unique_ptr<LiveJob> live_;
   std::FILE* frameLog_ = nullptr;
+  int redrawFrames_ = 3;  ///< live mode: frames still to draw after the last change
   std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
   std::deque<double> shownAt_;      ///< seconds since start_ of the last live images displayed
   std::vector<ViewEvent> pending_;  ///< from callbacks, handled once per frame
