@@ -73,13 +73,14 @@ bool LiveJob::traceCentres(const Scene& scene, const SceneGeometry& geometry,
 
 void LiveJob::refine(const Scene& scene, const SceneGeometry& geometry,
                      const RenderSettings& settings) {
-  ProgressiveRender progressive(scene, geometry, settings);
   // Adaptive sampling's first pass traces min(spp, 4) samples of every pixel at once
   // (kdtrace/progressive.h): a full-resolution image of the pixel centres is shown first, within
-  // a 1-spp frame's time, and the passes replace it.
+  // a 1-spp frame's time, and the passes replace it. The passes' buffers (tens of MiB) are made
+  // only after it, so that a move during it, the common case, allocates none of them.
   if (settings.aa == AaPattern::Adaptive && settings.spp > 1 &&
       !traceCentres(scene, geometry, settings, 1))
     return;
+  ProgressiveRender progressive(scene, geometry, settings);
   RenderControl control;
   control.cancel = &cancel_;
   while (!progressive.finished()) {

@@ -222,13 +222,20 @@ void ViewerApp::handleResize() {
 }
 
 void ViewerApp::drawFrame() {
-  const Camera camera = orbit_.camera(compositor_.width(), compositor_.height());
-  compositor_.bindPreviewTarget();
-  renderer_.draw(params_, camera);
   DisplayMode mode = DisplayMode::OpenGl;
   if (machine_.showsTrace())
     mode = panel_.compare == DisplayMode::OpenGl ? DisplayMode::Trace : panel_.compare;
+  if (machine_.state() != ViewState::Live) liveShown_ = false;
+  // A whole live image hides the OpenGL preview, which is then not drawn: under llvmpipe it takes
+  // most of a frame's time, time the live frames need (docs/viewer.md, "Live mode"). Elsewhere
+  // the preview shows (the OpenGL view, the compare modes, a one-shot trace's untraced tiles).
+  if (mode != DisplayMode::Trace || !liveShown_) drawPreview();
   compositor_.present(mode, panel_.split * float(compositor_.width()), panel_.differenceGain);
+}
+
+void ViewerApp::drawPreview() {
+  compositor_.bindPreviewTarget();
+  renderer_.draw(params_, orbit_.camera(compositor_.width(), compositor_.height()));
 }
 
 void ViewerApp::dumpWindow(const std::string& path) {
@@ -246,7 +253,7 @@ void ViewerApp::saveShown() {
   const bool traced = machine_.state() == ViewState::Done && job_ && job_->result();
   try {
     const std::vector<std::uint32_t> pixels =
-        traced ? packed(job_->result()->image) : compositor_.readPreview();
+        traced ? packed(job_->result()->image) : (drawPreview(), compositor_.readPreview());
     saveView(panel_.savePath, compositor_.width(), compositor_.height(), pixels,
              traced ? &job_->result()->image : nullptr);
     panel_.message = "saved " + panel_.savePath;

@@ -61,6 +61,7 @@ class ViewerApp {
   void pollTrace();
   void handleResize();
   void drawFrame();
+  void drawPreview();  ///< the OpenGL view into the compositor's preview target
   void dumpWindow(const std::string& path);
   void saveShown();
   void cameraMoved();
@@ -81,7 +82,8 @@ class ViewerApp {
   LiveSchedule schedule_;
   std::unique_ptr<LiveJob> live_;
   std::FILE* frameLog_ = nullptr;
-  int redrawFrames_ = 3;  ///< live mode: frames still to draw after the last change
+  bool liveShown_ = false;  ///< a whole live image is on screen (the preview is hidden)
+  int redrawFrames_ = 3;    ///< live mode: frames still to draw after the last change
   std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
   std::deque<double> shownAt_;      ///< seconds since start_ of the last live images displayed
   std::vector<ViewEvent> pending_;  ///< from callbacks, handled once per frame

@@ -32,6 +32,7 @@ void ViewerApp::showLiveImage(const LiveImage& image) {
   // An image of the size before a resize is dropped: the resize restarted the frames.
   if (image.width != compositor_.width() || image.height != compositor_.height()) return;
   compositor_.uploadWhole(image.rgba);
+  liveShown_ = true;
   requestRedraw();
   const double now =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
