@@ -37,6 +37,7 @@ struct Split {
   int axis = -1;
   std::size_t edge = 0;
   float cost = std::numeric_limits<float>::infinity();
+  std::vector<Edge> edges;  ///< the best axis's sorted edges, for the classification
 };
 
 /// The cheapest plane among the boxes' edges strictly inside the cell, by the surface area
@@ -47,7 +48,7 @@ Split bestSplit(const std::vector<std::uint32_t>& ids, const std::vector<Aabb>& 
   const Vec3 d = cell.extent();
   const float invArea = 1.0f / cell.surfaceArea();
   for (int axis = 0; axis < 3; ++axis) {
-    const std::vector<Edge> edges = sortedEdges(ids, boxes, axis);
+    std::vector<Edge> edges = sortedEdges(ids, boxes, axis);
     const int o1 = (axis + 1) % 3, o2 = (axis + 2) % 3;
     std::size_t below = 0, above = ids.size();
     for (std::size_t i = 0; i < edges.size(); ++i) {
@@ -60,10 +61,15 @@ Split bestSplit(const std::vector<std::uint32_t>& ids, const std::vector<Aabb>& 
         const float cost =
             config.traversalCost + config.visitCost * (1 - bonus) * invArea *
                                        (areaBelow * float(below) + areaAbove * float(above));
-        if (cost < best.cost) best = {axis, i, cost};
+        if (cost < best.cost) {
+          best.axis = axis;
+          best.edge = i;
+          best.cost = cost;
+        }
       }
       if (!edges[i].end) ++below;
     }
+    if (best.axis == axis) best.edges = std::move(edges);
   }
   return best;
 }
@@ -99,7 +105,7 @@ void BoxTree::build(const std::vector<Aabb>& boxes, std::vector<std::uint32_t>& 
     return;
   }
   // Below: the boxes whose start precedes the plane's edge; above: those whose end follows it.
-  const std::vector<Edge> edges = sortedEdges(ids, boxes, split.axis);
+  const std::vector<Edge>& edges = split.edges;
   std::vector<std::uint32_t> below, above;
   for (std::size_t i = 0; i < split.edge; ++i)
     if (!edges[i].end) below.push_back(edges[i].id);

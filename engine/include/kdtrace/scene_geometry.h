@@ -84,8 +84,16 @@ class SceneGeometry {
     glm::vec3 interpolated;
     glm::vec4 tangent{0.0f};
   };
+  /// How an instance maps vertex attributes: normals by `normals` (the inverse transpose of its
+  /// map), tangents by `tangents` (the map) with their handedness times `handedness`.
+  struct VertexMap {
+    glm::mat3 normals, tangents;
+    float handedness;
+  };
+  /// With `map`, the geometric normal, vertex normals and tangents come out mapped (positions and
+  /// their error do not).
   Attributes interpolate(std::uint32_t mesh, std::uint32_t triangle, const kdt::Hit& hit,
-                         glm::vec3 shift) const;
+                         glm::vec3 shift, const VertexMap* map = nullptr) const;
   void applyNormalMap(Attributes& a) const;
   /// The two-level set-up and its lookups (scene_geometry_instances.cpp).
   void buildInstanced(const AcceleratorOptions& options);

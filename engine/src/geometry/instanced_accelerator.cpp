@@ -18,8 +18,12 @@ kdt::Ray toObject(const InstanceLevel& instance, const kdt::Ray& ray) {
 InstancedAccelerator::InstancedAccelerator(std::unique_ptr<Accelerator> flat,
                                            std::vector<std::unique_ptr<Accelerator>> prototypes,
                                            std::vector<InstanceLevel> instances,
-                                           std::vector<kdt::Aabb> worldBoxes)
-    : flat_(std::move(flat)), prototypes_(std::move(prototypes)), instances_(std::move(instances)) {
+                                           std::vector<kdt::Aabb> worldBoxes,
+                                           std::size_t bottomTriangles)
+    : flat_(std::move(flat)),
+      prototypes_(std::move(prototypes)),
+      instances_(std::move(instances)),
+      bottomTriangles_(bottomTriangles) {
   const auto start = std::chrono::steady_clock::now();
   top_ = kdt::BoxTree(std::move(worldBoxes));
   buildSeconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -103,16 +107,12 @@ std::string InstancedAccelerator::name() const {
 }
 
 std::vector<std::pair<std::string, std::string>> InstancedAccelerator::statistics() const {
-  std::size_t unique = 0;
-  for (const auto& p : prototypes_)
-    for (const auto& [key, value] : p->statistics())
-      if (key == "triangles") unique += std::stoull(value);
   char seconds[32];
   std::snprintf(seconds, sizeof seconds, "%.3f", buildSeconds_);
   std::vector<std::pair<std::string, std::string>> out = {
       {"instances", std::to_string(instances_.size())},
       {"instanced meshes (bottom-level trees)", std::to_string(prototypes_.size())},
-      {"bottom-level triangles", std::to_string(unique)},
+      {"bottom-level triangles", std::to_string(bottomTriangles_)},
       {"top-level nodes", std::to_string(top_.nodeCount())},
       {"top-level leaf entries", std::to_string(top_.leafEntryCount())},
       {"top-level memory (bytes per instance)",

@@ -41,9 +41,11 @@ class InstancedAccelerator final : public Accelerator {
  public:
   /// `flat` answers with ids from 0 (it may be null: no non-instanced triangles); instance i's
   /// triangle k is id instances[i].firstPrim + k, and its box in world space is worldBoxes[i].
+  /// `bottomTriangles`: the prototypes' triangles together, for statistics().
   InstancedAccelerator(std::unique_ptr<Accelerator> flat,
                        std::vector<std::unique_ptr<Accelerator>> prototypes,
-                       std::vector<InstanceLevel> instances, std::vector<kdt::Aabb> worldBoxes);
+                       std::vector<InstanceLevel> instances, std::vector<kdt::Aabb> worldBoxes,
+                       std::size_t bottomTriangles);
 
   kdt::Hit intersect(const kdt::Ray& ray, float tMin, float tMax) const override;
   bool occluded(const kdt::Ray& ray, float tMin, float tMax) const override;
@@ -69,6 +71,7 @@ class InstancedAccelerator final : public Accelerator {
   std::vector<InstanceLevel> instances_;
   kdt::BoxTree top_;
   double buildSeconds_ = 0.0;
+  std::size_t bottomTriangles_ = 0;
 };
 
 }  // namespace kdtrace

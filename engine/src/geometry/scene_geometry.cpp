@@ -5,16 +5,13 @@
 #include <limits>
 #include <string>
 
+#include "geometry/vector_helpers.h"
 #include "kdtrace/error.h"
 #include "kdtrace/scene_bounds.h"
 #include "shading/texture_sampling.h"
 
 namespace kdtrace {
 namespace {
-
-kdt::Vec3 toKdt(glm::vec3 v) {
-  return {v.x, v.y, v.z};
-}
 
 std::string sceneName(const Scene& scene) {
   return scene.source.empty() ? std::string("scene") : scene.source.string();
@@ -69,12 +66,6 @@ void validate(const Scene& scene) {
     if (!(std::fabs(det) > 0.0) || !std::isfinite(det))
       throw InputError(where, what + " has a singular transform");
   }
-}
-
-/// Normalises, or returns `fallback` when the vector has no direction (zero or non-finite length).
-glm::vec3 unitOr(glm::vec3 v, glm::vec3 fallback) {
-  const float len = glm::length(v);
-  return (len > 0.0f && std::isfinite(len)) ? v / len : fallback;
 }
 
 }  // namespace
@@ -153,7 +144,7 @@ kdt::Triangle SceneGeometry::triangle(std::uint32_t prim) const {
 
 SceneGeometry::Attributes SceneGeometry::interpolate(std::uint32_t meshIndex,
                                                      std::uint32_t triangle, const kdt::Hit& hit,
-                                                     glm::vec3 shift) const {
+                                                     glm::vec3 shift, const VertexMap* map) const {
   Attributes a;
   SurfaceHit& s = a.surface;
   s.mesh = meshIndex;
@@ -172,18 +163,30 @@ SceneGeometry::Attributes SceneGeometry::interpolate(std::uint32_t meshIndex,
   // The tracer only hits non-degenerate triangles, so the cross product has a direction; the
   // fallback keeps a hand-made Hit on a degenerate one from producing NaN.
   s.geometricNormal = unitOr(glm::cross(p1 - p0, p2 - p0), glm::vec3(0.0f, 0.0f, 1.0f));
+  if (map)
+    s.geometricNormal = unitOr(map->normals * s.geometricNormal, glm::vec3(0.0f, 0.0f, 1.0f));
   s.shadingNormal = s.geometricNormal;
   a.interpolated = s.geometricNormal;
+  // Mapped vertex normals and tangents are renormalised per vertex before they are interpolated,
+  // as a flattened copy of the mesh has them (transformMesh): under an uneven scale interpolating
+  // first and mapping after would bend the shading normal by up to a degree.
+  const auto normal = [&](std::uint32_t v) {
+    return map ? unitOr(map->normals * mesh.normals[v], mesh.normals[v]) : mesh.normals[v];
+  };
   if (!mesh.normals.empty()) {
-    a.interpolated =
-        w * mesh.normals[idx.x] + hit.u * mesh.normals[idx.y] + hit.v * mesh.normals[idx.z];
+    a.interpolated = w * normal(idx.x) + hit.u * normal(idx.y) + hit.v * normal(idx.z);
     s.shadingNormal = unitOr(a.interpolated, s.geometricNormal);
   }
   if (!mesh.uvs.empty())
     s.uv = w * mesh.uvs[idx.x] + hit.u * mesh.uvs[idx.y] + hit.v * mesh.uvs[idx.z];
+  const auto tangent = [&](std::uint32_t v) {
+    const glm::vec4 t = mesh.tangents[v];
+    return map ? glm::vec4(unitOr(map->tangents * glm::vec3(t), glm::vec3(t)),
+                           t.w * map->handedness)
+               : t;
+  };
   if (s.material->normalTexture >= 0)
-    a.tangent =
-        w * mesh.tangents[idx.x] + hit.u * mesh.tangents[idx.y] + hit.v * mesh.tangents[idx.z];
+    a.tangent = w * tangent(idx.x) + hit.u * tangent(idx.y) + hit.v * tangent(idx.z);
   return a;
 }
 

@@ -9,16 +9,13 @@
 #include <string>
 
 #include "geometry/instanced_accelerator.h"
+#include "geometry/vector_helpers.h"
 #include "kdtrace/error.h"
 #include "kdtrace/scene_bounds.h"
 #include "kdtrace/scene_geometry.h"
 
 namespace kdtrace {
 namespace {
-
-kdt::Vec3 toKdt(glm::vec3 v) {
-  return {v.x, v.y, v.z};
-}
 
 /// Instance `instance`'s map with the origin taken off its translation, in double.
 void localMap(const Instance& instance, glm::vec3 origin, glm::dmat3& linear,
@@ -66,6 +63,7 @@ void SceneGeometry::buildInstanced(const AcceleratorOptions& options) {
   levels.reserve(scene_.instances.size());
   boxes.reserve(scene_.instances.size());
   std::uint64_t next = meshOfPrim_.size();
+  std::size_t bottomTriangles = 0;
   for (const Instance& instance : scene_.instances) {
     const auto key = std::make_pair(instance.firstMesh, instance.meshCount);
     auto [it, added] = prototypeOf.try_emplace(key, std::uint32_t(prototypes.size()));
@@ -81,6 +79,7 @@ void SceneGeometry::buildInstanced(const AcceleratorOptions& options) {
         bounds.extend(meshBounds(mesh));
       }
       prototypeTriangles.push_back(std::uint32_t(triangles.size()));
+      bottomTriangles += triangles.size();
       prototypeBounds.push_back(bounds);
       prototypes.push_back(makeAccelerator(std::move(triangles), options));
     }
@@ -92,11 +91,8 @@ void SceneGeometry::buildInstanced(const AcceleratorOptions& options) {
     level.prototype = it->second;
     level.firstPrim = std::uint32_t(next);
     levels.push_back(level);
-    glm::mat3 a;
-    glm::vec3 b;
-    objectToLocal(std::uint32_t(levels.size() - 1), a, b);
-    glm::mat4 map(a);
-    map[3] = glm::vec4(b, 1.0f);
+    glm::mat4 map{glm::mat3(linear)};
+    map[3] = glm::vec4(glm::vec3(translation), 1.0f);
     boxes.push_back(padded(transformedBounds(prototypeBounds[it->second], map)));
     next += prototypeTriangles[it->second];
     // Ids are 32-bit; kdt::kNoHit is the largest.
@@ -104,8 +100,8 @@ void SceneGeometry::buildInstanced(const AcceleratorOptions& options) {
       throw InputError(where, "more than 4294967294 triangles drawn with instances");
   }
   triangleCount_ = std::size_t(next);
-  auto accelerator = std::make_unique<InstancedAccelerator>(std::move(flat), std::move(prototypes),
-                                                            std::move(levels), std::move(boxes));
+  auto accelerator = std::make_unique<InstancedAccelerator>(
+      std::move(flat), std::move(prototypes), std::move(levels), std::move(boxes), bottomTriangles);
   instanced_ = accelerator.get();
   accelerator_ = std::move(accelerator);
 }
@@ -146,17 +142,18 @@ SurfaceHit SceneGeometry::instancedSurface(const kdt::Hit& hit) const {
   const std::uint32_t i = instanced_->instanceOf(hit.prim);
   const InstanceLevel& level = instanced_->instances()[i];
   const auto [mesh, tri] = instancedTriangleOf(i, hit.prim - level.firstPrim);
-  Attributes at = interpolate(mesh, tri, hit, glm::vec3(0.0f));
-  SurfaceHit& s = at.surface;
-  s.instance = i;
   glm::mat3 a;
   glm::vec3 b;
   objectToLocal(i, a, b);
   // Normals by the inverse transpose, which keeps the object's outward side outward even where the
-  // map mirrors and so reverses the triangles' winding.
-  glm::mat3 normals;
+  // map mirrors and so reverses the triangles' winding; a mirroring map also turns the tangent
+  // frame's handedness (Mesh::tangents' convention).
+  VertexMap map{glm::mat3(1.0f), a, glm::determinant(a) < 0.0f ? -1.0f : 1.0f};
   for (int r = 0; r < 3; ++r)
-    for (int k = 0; k < 3; ++k) normals[k][r] = level.worldToObject.m[k][r];
+    for (int k = 0; k < 3; ++k) map.normals[k][r] = level.worldToObject.m[k][r];
+  Attributes at = interpolate(mesh, tri, hit, glm::vec3(0.0f), &map);
+  SurfaceHit& s = at.surface;
+  s.instance = i;
   const glm::vec3 objectPoint = s.position, objectError = s.pointError;
   s.position = a * objectPoint + b;
   // The error of the map (pbrt-v3 §3.9.4: γ(3)·(|A|·|p| + |b|) + (1 + γ(3))·|A|·e), and the error
@@ -172,33 +169,6 @@ SurfaceHit SceneGeometry::instancedSurface(const kdt::Hit& hit) const {
   }
   s.pointError = g3 * (absA * glm::abs(objectPoint) + glm::abs(b)) +
                  (1.0f + g3) * (absA * objectError) + absA * backError;
-  const auto unit = [](glm::vec3 v, glm::vec3 fallback) {
-    const float len = glm::length(v);
-    return (len > 0.0f && std::isfinite(len)) ? v / len : fallback;
-  };
-  s.geometricNormal = unit(normals * s.geometricNormal, glm::vec3(0.0f, 0.0f, 1.0f));
-  s.shadingNormal = s.geometricNormal;
-  at.interpolated = s.geometricNormal;
-  // Vertex normals and tangents are mapped and renormalised per vertex before they are
-  // interpolated, as a flattened copy of the mesh has them (transformMesh): under an uneven scale
-  // interpolating first and mapping after would bend the shading normal by up to a degree.
-  const Mesh& m = scene_.meshes[mesh];
-  const glm::uvec3 idx = m.triangles[tri];
-  const float w = 1.0f - hit.u - hit.v;
-  if (!m.normals.empty()) {
-    const auto n = [&](std::uint32_t v) { return unit(normals * m.normals[v], m.normals[v]); };
-    at.interpolated = w * n(idx.x) + hit.u * n(idx.y) + hit.v * n(idx.z);
-    s.shadingNormal = unit(at.interpolated, s.geometricNormal);
-  }
-  if (s.material->normalTexture >= 0) {
-    // A mirroring map turns the tangent frame's handedness (Mesh::tangents' convention).
-    const float flip = glm::determinant(a) < 0.0f ? -1.0f : 1.0f;
-    const auto t = [&](std::uint32_t v) {
-      const glm::vec4 t = m.tangents[v];
-      return glm::vec4(unit(a * glm::vec3(t), glm::vec3(t)), t.w * flip);
-    };
-    at.tangent = w * t(idx.x) + hit.u * t(idx.y) + hit.v * t(idx.z);
-  }
   applyNormalMap(at);
   return s;
 }

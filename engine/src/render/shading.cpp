@@ -3,6 +3,7 @@
 #include <cmath>
 #include <limits>
 
+#include "geometry/vector_helpers.h"
 #include "kdtrace/spot_cone.h"
 #include "render/ray_offset.h"
 #include "shading/fresnel.h"
@@ -11,10 +12,6 @@
 
 namespace kdtrace {
 namespace {
-
-kdt::Vec3 toKdt(glm::vec3 v) {
-  return {v.x, v.y, v.z};
-}
 
 bool anyPositive(glm::vec3 v) {
   return v.x > 0.0f || v.y > 0.0f || v.z > 0.0f;
