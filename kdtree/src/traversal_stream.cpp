@@ -115,7 +115,7 @@ class Stream {
   /// traced and answered. Out of line, and start() always inlined: with this inlined, GCC made
   /// start() a call from the lanes' loop, and random rays ran 5–10% slower.
   [[gnu::noinline]] bool answeredAsPacket(std::size_t q) {
-    if (nodes_.empty() || !detail::formsPacket(&queries_[q])) return false;
+    if (nodes_.empty() || !detail::formsPacket(&queries_[q], coherence_)) return false;
     Hit hits[4];
     detail::tracePacket<AnyHit>(nodes_, tris_, tree_.bounds(), &queries_[q], hits);
     for (int k = 0; k < 4; ++k) answer(q + k, hits[k]);
@@ -283,16 +283,18 @@ class Stream {
   std::span<const RayQuery> queries_;
   std::span<Answer<AnyHit>> answers_;
   std::size_t next_ = 0;
+  const detail::PacketCoherence coherence_ = detail::packetCoherence(tree_.bounds());
   Lane lanes_[kLanes];
 };
 
 /// Whether most of the first 64 runs of four queries form packets: only then does the stream look
 /// for them. The check on every fourth query, small as it is, cost incoherent streams 3–6%
 /// (docs/kdtree-experiments.md, "Packets"); a mixed stream gets the answers right either way.
-bool mostlyPackets(std::span<const RayQuery> queries) {
+bool mostlyPackets(std::span<const RayQuery> queries, const Aabb& bounds) {
   const std::size_t runs = std::min<std::size_t>(64, queries.size() / 4);
+  const detail::PacketCoherence coherence = detail::packetCoherence(bounds);
   std::size_t packets = 0;
-  for (std::size_t i = 0; i < runs; ++i) packets += detail::formsPacket(&queries[4 * i]);
+  for (std::size_t i = 0; i < runs; ++i) packets += detail::formsPacket(&queries[4 * i], coherence);
   return runs > 0 && 2 * packets > runs;
 }
 
@@ -300,7 +302,7 @@ template <bool AnyHit>
 void runStream(const KdTree& tree, const detail::NodeArray& nodes,
                const detail::LeafTriangles& tris, std::span<const RayQuery> queries,
                std::span<Answer<AnyHit>> answers) {
-  if (mostlyPackets(queries))
+  if (mostlyPackets(queries, tree.bounds()))
     Stream<AnyHit, true>(tree, nodes, tris, queries, answers).run();
   else
     Stream<AnyHit, false>(tree, nodes, tris, queries, answers).run();

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
 #include "kdtree_test_support.h"
@@ -14,10 +15,12 @@ namespace {
 constexpr float kInf = std::numeric_limits<float>::infinity();
 const Aabb kUnit{{0, 0, 0}, {1, 1, 1}};
 
-/// How many of the runs of four queries from every fourth one on form packets.
-int packets(const std::vector<RayQuery>& queries) {
+/// How many of the runs of four queries from every fourth one on form packets in a tree of `box`.
+int packets(const std::vector<RayQuery>& queries, const Aabb& box) {
+  const detail::PacketCoherence coherence = detail::packetCoherence(box);
   int n = 0;
-  for (std::size_t i = 0; i + 4 <= queries.size(); i += 4) n += detail::formsPacket(&queries[i]);
+  for (std::size_t i = 0; i + 4 <= queries.size(); i += 4)
+    n += detail::formsPacket(&queries[i], coherence);
   return n;
 }
 
@@ -42,7 +45,7 @@ void expectCamerasOnScene(const std::vector<Triangle>& tris, const char* scene) 
   for (const auto& c : cameras) {
     const std::vector<RayQuery> queries = cameraQueries(c.eye, c.target, 64, 48, c.tMin, c.tMax);
     const std::string context = std::string(scene) + ", camera " + c.name;
-    ASSERT_GT(packets(queries), 64 * 48 / 4 / 2) << context;
+    ASSERT_GT(packets(queries, box), 64 * 48 / 4 / 2) << context;
     expectStreamMatchesSingleRays(tree, queries, context);
   }
 }
@@ -79,7 +82,7 @@ TEST(KdTreePacket, BrokenPacketsAmongPacketsMatchSingleRayQueries) {
     if (i % 2) queries[i].ray.dir.y = 0.0f;
     if (i % 3 == 0) queries[i].ray.dir = queries[i].ray.dir * -1.0f;
   }
-  ASSERT_GT(packets(queries), 64 * 64 / 4 / 2);
+  ASSERT_GT(packets(queries, tree.bounds()), 64 * 64 / 4 / 2);
   expectStreamMatchesSingleRays(tree, queries, "lattice cubes, broken packets");
 }
 
@@ -99,25 +102,54 @@ TEST(KdTreePacket, MixedStreamsMatchSingleRayQueries) {
   expectStreamMatchesSingleRays(tree, cameraFirst, "random soup, a camera's rays then random ones");
 }
 
-TEST(KdTreePacket, FormsPacketsOnlyFromRaysOfOneOctantOnTheCommonPath) {
+TEST(KdTreePacket, FormsPacketsOnlyFromCloseRaysOfOneOctantOnTheCommonPath) {
+  const detail::PacketCoherence unit = detail::packetCoherence(kUnit);
   const RayQuery q{{{0.5f, 0.5f, 0.5f}, {0.3f, -0.2f, 0.9f}}, 0.0f, kInf};
   std::vector<RayQuery> four(4, q);
-  EXPECT_TRUE(detail::formsPacket(four.data()));
+  EXPECT_TRUE(detail::formsPacket(four.data(), unit));
   for (int axis = 0; axis < 3; ++axis) {
     std::vector<RayQuery> other = four;
     other[3].ray.dir[axis] = -other[3].ray.dir[axis];
-    EXPECT_FALSE(detail::formsPacket(other.data())) << "sign flipped on axis " << axis;
+    EXPECT_FALSE(detail::formsPacket(other.data(), unit)) << "sign flipped on axis " << axis;
     other = four;
     other[1].ray.dir[axis] = 0.0f;
-    EXPECT_FALSE(detail::formsPacket(other.data())) << "zero component on axis " << axis;
+    EXPECT_FALSE(detail::formsPacket(other.data(), unit)) << "zero component on axis " << axis;
   }
   std::vector<RayQuery> empty = four;
   empty[2].tMin = 2.0f;
   empty[2].tMax = 1.0f;
-  EXPECT_FALSE(detail::formsPacket(empty.data())) << "empty interval";
+  EXPECT_FALSE(detail::formsPacket(empty.data(), unit)) << "empty interval";
   std::vector<RayQuery> nan = four;
   nan[0].ray.org.x = std::numeric_limits<float>::quiet_NaN();
-  EXPECT_FALSE(detail::formsPacket(nan.data())) << "NaN origin";
+  EXPECT_FALSE(detail::formsPacket(nan.data(), unit)) << "NaN origin";
+}
+
+/// Rays that part early are traced faster as lanes than as a packet (traversal_packet.h): a
+/// direction more than 20° from the first ray's, or an origin more than 1/16 of the box's largest
+/// side from its origin, keeps four rays of one octant from forming a packet. Directions need not
+/// be unit vectors.
+TEST(KdTreePacket, RaysThatPartEarlyFormNoPacket) {
+  const Aabb box{{0, 0, 0}, {8, 2, 4}};  // largest side 8: origins at most 0.5 apart
+  const detail::PacketCoherence c = detail::packetCoherence(box);
+  const RayQuery q{{{1.0f, 1.0f, 1.0f}, {0.0f, 0.0f, 1.0f}}, 0.0f, kInf};
+  const auto turned = [&](float degrees, float length) {
+    std::vector<RayQuery> four(4, q);
+    for (RayQuery& r : four) r.ray.dir = {1e-3f, 1e-3f, 1.0f};  // one octant, off the planes
+    const float a = degrees * 3.14159265f / 180.0f;
+    four[2].ray.dir = Vec3{std::sin(a) + 1e-3f, 1e-3f, std::cos(a)} * length;
+    return four;
+  };
+  for (float length : {1.0f, 1e-3f, 50.0f}) {
+    EXPECT_TRUE(detail::formsPacket(turned(15.0f, length).data(), c)) << "15°, length " << length;
+    EXPECT_FALSE(detail::formsPacket(turned(25.0f, length).data(), c)) << "25°, length " << length;
+  }
+  std::vector<RayQuery> apart = turned(0.0f, 1.0f);
+  apart[3].ray.org = apart[3].ray.org + Vec3{0.3f, 0.0f, 0.3f};  // 0.42 from the first
+  EXPECT_TRUE(detail::formsPacket(apart.data(), c)) << "origins 0.42 apart";
+  apart[3].ray.org = apart[3].ray.org + Vec3{0.0f, 0.2f, 0.0f};  // 0.47
+  EXPECT_TRUE(detail::formsPacket(apart.data(), c)) << "origins 0.47 apart";
+  apart[3].ray.org = apart[3].ray.org + Vec3{0.1f, 0.0f, 0.0f};  // 0.54
+  EXPECT_FALSE(detail::formsPacket(apart.data(), c)) << "origins 0.54 apart";
 }
 
 }  // namespace

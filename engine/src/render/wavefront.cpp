@@ -3,6 +3,8 @@
 #include <limits>
 #include <stdexcept>
 
+#include "render/ray_order.h"
+
 namespace kdtrace {
 namespace {
 
@@ -39,8 +41,7 @@ void WavefrontIntegrator::trace(std::span<const kdt::Ray> primary, std::span<glm
     geometry_.accelerator().intersectAll(b.queries, b.hits);
     shadeGeneration(depth, counts, b);
     resolveShadows(b);
-    std::swap(b.queries, b.nextQueries);
-    std::swap(b.links, b.nextLinks);
+    orderByOctant(b.nextQueries, b.nextLinks, b.queries, b.links);
   }
   evaluateNodes(b);
   for (std::size_t i = 0; i < primary.size(); ++i) radiance[i] = b.radiance[i];

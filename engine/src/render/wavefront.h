@@ -3,7 +3,9 @@
 // rays in one intersectAll (point lights) and one occludedAll (directional lights), its
 // reflection and refraction rays forming the next generation. Many rays per call let the kd-tree
 // interleave incoherent rays and trace coherent fours as packets (docs/kdtree.md, "Many rays at
-// once"), which one-ray calls from a depth-first recursion cannot.
+// once"), which one-ray calls from a depth-first recursion cannot. Each generation after the first
+// goes out grouped by direction octant (render/ray_order.h), so that its coherent fours are
+// together.
 //
 // The radiance of every ray is the same float as WhittedIntegrator::trace gives it: every term
 // comes from render/shading.h, and the sums are formed in the recursion's order. Each hit keeps a
@@ -54,6 +56,7 @@ struct WavefrontBuffers {
     ShadowQuery query;
   };
 
+  /// The generation being traced, and the next one in hit order (orderByOctant moves it over).
   std::vector<kdt::RayQuery> queries, nextQueries;
   std::vector<Link> links, nextLinks;
   std::vector<kdt::Hit> hits;
