@@ -109,14 +109,28 @@ inline LaneHit intersectWatertight4(const WatertightRay& r, const Group& g, floa
   const Float4 det = u + v + w;
   const Float4 az = r.sz * a[r.kz], bz = r.sz * b[r.kz], cz = r.sz * c[r.kz];
   const Float4 t = u * az + v * bz + w * cz;
-  const Int4 facing = ~outside & (det != 0.0f);
+  Int4 facing = ~outside & (det != 0.0f);
   if (!anyLane(facing)) return hit;
-  // Where the scalar test goes to double (a subnormal det or z-distance), so do the four; a
-  // z-distance of exactly 0 goes too, so that one comparison of the least of the four values does.
+  // Where the scalar test goes to double (a subnormal det or z-distance), so do the four. One
+  // comparison of the least of the four values finds the groups to look at; a z-distance of
+  // exactly 0 is among them but takes the scalar test's float path, as it does here.
   const auto least = [](Float4 x, Float4 y) { return x < y ? x : y; };
+  constexpr float kMin = std::numeric_limits<float>::min();
   const Float4 smallest = least(least(abs4(det), abs4(az)), least(abs4(bz), abs4(cz)));
-  const Int4 subnormal = facing & (smallest < std::numeric_limits<float>::min());
-  if (anyLane(subnormal)) return intersectOneByOne<AnyHit>(r, g, tMin, tMax, idAtTMax);
+  if (anyLane(facing & (smallest < kMin))) {
+    const auto sub = [](Float4 x) { return (x != 0.0f) & (abs4(x) < kMin); };
+    Int4 toDouble = facing & ((abs4(det) < kMin) | sub(az) | sub(bz) | sub(cz));
+    // A triangle wholly behind the origin is a miss the scalar test finds before going to double
+    // (whollyBehind, triangle_intersect.h).
+    const Float4 za = a[r.kz], zb = b[r.kz], zc = c[r.kz];
+    const Int4 behind = r.sz > 0.0f ? (za <= 0.0f) & (zb <= 0.0f) & (zc <= 0.0f)
+                                    : (za >= 0.0f) & (zb >= 0.0f) & (zc >= 0.0f);
+    const Int4 skipped = tMin > 0.0f ? toDouble & behind : Int4{};
+    toDouble &= ~skipped;
+    if (anyLane(toDouble)) return intersectOneByOne<AnyHit>(r, g, tMin, tMax, idAtTMax);
+    facing &= ~skipped;
+    if (!anyLane(facing)) return hit;
+  }
   // As in the scalar test, the range is checked on the quotient.
   const Float4 rcpDet = 1.0f / det;
   const Float4 tHit = t * rcpDet;

@@ -57,6 +57,18 @@ namespace detail {
 inline bool subnormal(float x) {
   return x != 0.0f && std::fabs(x) < std::numeric_limits<float>::min();
 }
+
+/// Whether the triangle lies wholly behind the ray's origin along the sheared z axis, so that a
+/// hit on it has t <= 0: given the triangle's z-distances from the origin (vertex minus origin,
+/// whose signs are exact) and sz = 1/d_z. A hit's t is a weighted mean of the scaled distances with
+/// weights of one sign (the edge functions over their sum), and rounding keeps signs, so t <= 0
+/// in float and in double alike. With tMin > 0 that is a miss, found without the double-precision
+/// path: it lets every shadow ray off a floor at y = 0, which starts at a subnormal height,
+/// skip that path for the floor (docs/kdtree.md, "The watertight test").
+inline bool whollyBehind(float za, float zb, float zc, float sz) {
+  return sz > 0.0f ? (za <= 0.0f && zb <= 0.0f && zc <= 0.0f)
+                   : (za >= 0.0f && zb >= 0.0f && zc >= 0.0f);
+}
 }  // namespace detail
 
 /// The watertight test carried out in double from the float ray and vertices (see the file's
@@ -116,8 +128,10 @@ inline bool intersectWatertight(const WatertightRay& r, const Triangle& tri, flo
   // that 1/det overflows and t·(1/det) is inf or NaN; z-distances that small (an origin within
   // 2^-126 of a vertex along the ray) that t is noise.
   if (std::fabs(det) < std::numeric_limits<float>::min() || detail::subnormal(az) ||
-      detail::subnormal(bz) || detail::subnormal(cz))
+      detail::subnormal(bz) || detail::subnormal(cz)) {
+    if (tMin > 0.0f && detail::whollyBehind(a[r.kz], b[r.kz], c[r.kz], r.sz)) return false;
     return intersectWatertightInDouble(r, tri, tMin, tMax, tOut, uOut, vOut);
+  }
   // The range is checked on t itself, after the division: Woop et al.'s comparison of t·det with
   // tMax·|det| before it rounds differently from the quotient, so it let through hits whose t lay
   // an ulp outside [tMin, tMax], and a closest hit an ulp farther than another one.
