@@ -49,11 +49,13 @@ std::vector<kdt::Triangle> bunnyGrid(const std::vector<kdt::Triangle>& bunny) {
   return tris;
 }
 
-/// The default Config, except where the environment overrides the build's binning, so that its
-/// effect on build time, SAH cost and tracing can be measured without a rebuild:
-/// KDT_BINNED_ABOVE (Config::binnedAbove) and KDT_BINS (Config::bins).
+/// The default Config, except where the environment overrides the build's binning or its cost
+/// ratio, so that their effect on build time, SAH cost and tracing can be measured without a
+/// rebuild: KDT_BINNED_ABOVE (Config::binnedAbove), KDT_BINS (Config::bins) and
+/// KDT_TRAVERSAL_COST (Config::traversalCost, against an intersection cost of 1).
 kdt::Config benchConfig() {
   kdt::Config config;
+  if (const char* e = std::getenv("KDT_TRAVERSAL_COST")) config.traversalCost = std::stof(e);
   if (const char* e = std::getenv("KDT_BINNED_ABOVE")) config.binnedAbove = std::stoul(e);
   if (const char* e = std::getenv("KDT_BINS")) config.bins = std::stoi(e);
   return config;

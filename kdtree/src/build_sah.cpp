@@ -133,7 +133,7 @@ BuildOutput buildSah(const std::vector<Triangle>& triangles,
 
   Subtree tree;
   // Room for what the 1M bunnies need at K_T : K_I = 3 : 1 (1.44 nodes and 2.47 entries per
-  // triangle; 0.62 and 2.01 at the default 6 : 1): growing the arrays by doubling cost copies and
+  // triangle, the default; 0.62 and 2.01 at 6 : 1): growing the arrays by doubling cost copies and
   // page faults of up to twice their size, and room never written costs no page.
   tree.nodes.reserve(n + n / 2);
   tree.indices.reserve(2 * n + n / 2);

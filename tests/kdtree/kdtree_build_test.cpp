@@ -43,7 +43,7 @@ TEST(KdTree, StatsDescribeTheNodeArray) {
   EXPECT_GT(s.peakBuildBytes, s.nodes * 8 + s.indices * 4);
   EXPECT_GT(s.buildSeconds, 0.0);
   // The SAH must expect an order of magnitude less work than testing everything (cost K_I·N
-  // for one leaf). (5.2% here at K_T : K_I = 6 : 1; a single leaf would be 100%.)
+  // for one leaf; a single leaf would be 100%).
   EXPECT_LT(s.sahCost, 0.1 * Config{}.intersectionCost * tris.size());
   std::size_t referenced = 0, nodes = 0;
   detail::forEachPackedNode(tree.nodeWords(), [&](std::size_t index) {

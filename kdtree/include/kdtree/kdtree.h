@@ -19,11 +19,12 @@ namespace kdt {
 
 /// Every tunable of the build, with its default and the reason for it.
 struct Config {
-  /// Cost of one traversal step relative to one ray/triangle test; only the ratio matters. A leaf's
-  /// triangles are tested four at a time, so a triangle test is the cheaper of the two. 6 : 1
-  /// builds the 1M grid 9% faster than 5 : 1 at about the same ray speed; 7 : 1 costs primary
-  /// rays up to 9% (docs/kdtree.md, "Config").
-  float traversalCost = 6.0f;
+  /// Cost of one traversal step relative to one ray/triangle test; only the ratio matters. Packets
+  /// share a traversal step among four rays but test each ray's triangles, so in a render, where
+  /// most rays travel in packets, triangle tests dominate: 3 : 1 renders the project's scenes
+  /// 2–15% faster than 6 : 1 (leaves of 8 triangles instead of 15) and builds 37% slower
+  /// (docs/kdtree.md, "Config").
+  float traversalCost = 3.0f;
   float intersectionCost = 1.0f;
   /// Bonus for a split with an empty side (Wald & Havran's λ = 1 − emptyBonus, pbrt-v3's
   /// emptyBonus), scaled by the fraction of the node's extent the empty side takes, so that thin
