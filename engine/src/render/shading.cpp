@@ -90,6 +90,7 @@ HitShading beginShading(const Scene& scene, const SurfaceHit& hit, glm::vec3 dir
   return s;
 }
 
+template <ShadowBound Bound>
 bool lightTerm(const SceneGeometry& geometry, const HitShading& s, const Light& light,
                const RaySkipping& skipping, glm::vec3& term, ShadowQuery& query,
                RayCounts& counts) {
@@ -142,11 +143,29 @@ bool lightTerm(const SceneGeometry& geometry, const HitShading& s, const Light& 
   // bound and by the closest hit's own t error, hence a closest-hit query (render/ray_offset.h).
   const ShadowSegment seg = shadowSegmentTo(org, lightPosition);
   query.ray = {toKdt(org), toKdt(seg.dir)};
-  query.tMin = spawnedRayTMin(query.ray, geometry.triangle(hit.prim));
+  query.boundLater = Bound == ShadowBound::Later;
+  if constexpr (Bound == ShadowBound::Later)
+    query.tMin = std::numeric_limits<float>::denorm_min();
+  else
+    query.tMin = spawnedRayTMin(query.ray, geometry.triangle(hit.prim));
   query.tMax = 1.0f;
   query.toPoint = true;
   query.segmentEnd = seg.tMax;
   return true;
+}
+
+template bool lightTerm<ShadowBound::Now>(const SceneGeometry&, const HitShading&, const Light&,
+                                          const RaySkipping&, glm::vec3&, ShadowQuery&, RayCounts&);
+template bool lightTerm<ShadowBound::Later>(const SceneGeometry&, const HitShading&, const Light&,
+                                            const RaySkipping&, glm::vec3&, ShadowQuery&,
+                                            RayCounts&);
+
+kdt::Hit pointLightAnswer(const SceneGeometry& geometry, const ShadowQuery& query,
+                          const kdt::Hit& answer) {
+  if (!query.boundLater || !answer.valid()) return answer;
+  const float tMin = spawnedRayTMin(query.ray, geometry.triangle(query.leaves));
+  if (answer.t >= tMin) return answer;
+  return geometry.accelerator().intersect(query.ray, tMin, query.tMax);
 }
 
 bool shadowBlockedBy(const SceneGeometry& geometry, const ShadowQuery& query, const kdt::Hit& hit) {
@@ -157,8 +176,10 @@ bool shadowBlockedBy(const SceneGeometry& geometry, const ShadowQuery& query, co
 
 bool shadowBlocked(const SceneGeometry& geometry, const ShadowQuery& query) {
   if (!query.toPoint) return geometry.accelerator().occluded(query.ray, query.tMin, query.tMax);
-  return shadowBlockedBy(geometry, query,
-                         geometry.accelerator().intersect(query.ray, query.tMin, query.tMax));
+  return shadowBlockedBy(
+      geometry, query,
+      pointLightAnswer(geometry, query,
+                       geometry.accelerator().intersect(query.ray, query.tMin, query.tMax)));
 }
 
 bool shadowsPassThrough(const Scene& scene) {
@@ -169,12 +190,14 @@ bool shadowsPassThrough(const Scene& scene) {
 
 glm::vec3 shadowTransmittance(const SceneGeometry& geometry, const ShadowQuery& query,
                               const kdt::Hit& answer, bool passThrough) {
-  if (!shadowBlockedBy(geometry, query, answer)) return glm::vec3(1.0f);
+  const kdt::Hit closest = query.toPoint ? pointLightAnswer(geometry, query, answer) : answer;
+  if (!shadowBlockedBy(geometry, query, closest)) return glm::vec3(1.0f);
   if (!passThrough) return glm::vec3(0.0f);
   // A directional light's answer may be any hit, not the closest: the walk starts again.
-  return throughSurfaces(
-      geometry, query,
-      query.toPoint ? answer : geometry.accelerator().intersect(query.ray, query.tMin, query.tMax));
+  return throughSurfaces(geometry, query,
+                         query.toPoint
+                             ? closest
+                             : geometry.accelerator().intersect(query.ray, query.tMin, query.tMax));
 }
 
 glm::vec3 shadowTransmittanceOccluded(const SceneGeometry& geometry, const ShadowQuery& query,
@@ -188,8 +211,9 @@ glm::vec3 shadowTransmittanceOccluded(const SceneGeometry& geometry, const Shado
 glm::vec3 shadowTransmittance(const SceneGeometry& geometry, const ShadowQuery& query,
                               bool passThrough) {
   if (!passThrough) return shadowBlocked(geometry, query) ? glm::vec3(0.0f) : glm::vec3(1.0f);
-  return throughSurfaces(geometry, query,
-                         geometry.accelerator().intersect(query.ray, query.tMin, query.tMax));
+  kdt::Hit first = geometry.accelerator().intersect(query.ray, query.tMin, query.tMax);
+  if (query.toPoint) first = pointLightAnswer(geometry, query, first);
+  return throughSurfaces(geometry, query, first);
 }
 
 int secondaryRays(const SceneGeometry& geometry, const HitShading& s, const PathWeight& path,

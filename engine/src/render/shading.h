@@ -46,12 +46,22 @@ struct HitShading {
 
 HitShading beginShading(const Scene& scene, const SurfaceHit& hit, glm::vec3 dir);
 
+/// When a point light's shadow segment gets its tMin (spawnedRayTMin): at once, or only once the
+/// accelerator has found a hit on it (pointLightAnswer). Later saves the bound's divisions on the
+/// segments without a hit, most of them: bench-bunny's renders in batches took 0.88× the time. One
+/// ray at a time Now is faster, the bound's latency hidden behind the rest of the light term: the
+/// recursion took 1.04–1.05× the time with the bound just before its query (docs/performance.md,
+/// "Wavefront integrator").
+enum class ShadowBound { Now, Later };
+
 /// A shadow ray. Directional lights: any hit in [tMin, tMax = ∞). Point and spot lights: the
-/// closest hit in [tMin, tMax = 1] of the segment to the light, which blocks only before the
-/// segment's end (render/ray_offset.h, shadowHitBeforeEnd).
+/// closest hit in [spawnedRayTMin, tMax = 1] of the segment to the light, which blocks only before
+/// the segment's end (render/ray_offset.h, shadowHitBeforeEnd); with ShadowBound::Later their tMin
+/// is the least positive float until pointLightAnswer applies the bound.
 struct ShadowQuery {
   kdt::Ray ray;
   float tMin = 0.0f, tMax = 0.0f;
+  bool boundLater = false;
   bool toPoint = false;
   float segmentEnd = 0.0f;   ///< toPoint: ShadowSegment::tMax
   std::uint32_t leaves = 0;  ///< the triangle the ray leaves
@@ -61,11 +71,19 @@ struct ShadowQuery {
 /// is added. False when the light cannot add anything: behind the surface, or (with
 /// zero-contribution skipping) a term exactly zero, counted as a skipped shadow ray. A true answer
 /// counts the shadow ray.
+template <ShadowBound Bound = ShadowBound::Now>
 bool lightTerm(const SceneGeometry& geometry, const HitShading& s, const Light& light,
                const RaySkipping& skipping, glm::vec3& term, ShadowQuery& query, RayCounts& counts);
 
+/// The closest hit of a point light's segment `query` from spawnedRayTMin on, given `answer`, the
+/// accelerator's closest hit from query.tMin on. With ShadowBound::Later: the same hit if it lies
+/// at or beyond the bound (then no hit lies between the two tMins, or it would be the closer), else
+/// the segment asked again from the bound; otherwise `answer` itself.
+kdt::Hit pointLightAnswer(const SceneGeometry& geometry, const ShadowQuery& query,
+                          const kdt::Hit& answer);
+
 /// Whether `query` is blocked, given the accelerator's answer to it: for a point light the closest
-/// hit, for a directional one any hit (valid() or not).
+/// hit from spawnedRayTMin on (pointLightAnswer), for a directional one any hit (valid() or not).
 bool shadowBlockedBy(const SceneGeometry& geometry, const ShadowQuery& query, const kdt::Hit& hit);
 
 /// The same, asking the accelerator for this one ray.

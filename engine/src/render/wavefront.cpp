@@ -72,7 +72,8 @@ void WavefrontIntegrator::shadeHit(const kdt::Hit& hit, std::size_t ray, int dep
     WavefrontBuffers::Shadow shadow;
     shadow.node = node;
     shadow.light = std::uint32_t(l);
-    if (lightTerm(geometry_, s, scene_.lights[l], skipping_, shadow.term, shadow.query, counts))
+    if (lightTerm<ShadowBound::Later>(geometry_, s, scene_.lights[l], skipping_, shadow.term,
+                                      shadow.query, counts))
       b.shadows.push_back(shadow);
   }
   if (depth >= maxDepth_) return;

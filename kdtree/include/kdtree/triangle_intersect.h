@@ -172,8 +172,13 @@ inline WatertightErrorBounds watertightErrorBounds(const WatertightRay& r, const
   const float bx = b[r.kx] - r.sx * b[r.kz], by = b[r.ky] - r.sy * b[r.kz];
   const float cx = c[r.kx] - r.sx * c[r.kz], cy = c[r.ky] - r.sy * c[r.kz];
   const float e0 = cx * by - cy * bx, e1 = ax * cy - ay * cx, e2 = bx * ay - by * ax;
-  auto max3 = [](float x, float y, float z) {
-    return std::fmax(std::fabs(x), std::fmax(std::fabs(y), std::fabs(z)));
+  // std::fmax of magnitudes, written out: GCC compiles std::fmax to a call into libm, eight of
+  // them per bound (bench-bunny 400×300, 4 spp, recursion 0.523–0.535 s → 0.512–0.516 s). On
+  // values that are never −0 this gives fmax's answer, NaN rules included (a NaN loses to a
+  // number).
+  const auto max2 = [](float a, float b) { return (b != b || a > b) ? a : b; };
+  auto max3 = [&](float x, float y, float z) {
+    return max2(std::fabs(x), max2(std::fabs(y), std::fabs(z)));
   };
   const float maxZt = max3(r.sz * a[r.kz], r.sz * b[r.kz], r.sz * c[r.kz]);
   const float maxXt = max3(ax, bx, cx), maxYt = max3(ay, by, cy);
