@@ -13,6 +13,10 @@
 #include <cstring>
 #include <limits>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 #include "kdtree/kdtree.h"
 #include "kdtree/triangle_intersect.h"
 #include "node.h"
@@ -22,9 +26,15 @@ namespace kdt::detail {
 using Float4 = float __attribute__((vector_size(16)));
 using Int4 = std::int32_t __attribute__((vector_size(16)));
 
-/// Whether any lane of the mask is set.
+/// Whether any lane of the mask (each lane all ones or all zeros, as comparisons give) is set.
+/// On x86 one movmskps: GCC compiles the portable form to four lane extractions and three ORs,
+/// and this test runs several times in every packet step and every four-wide test.
 inline bool anyLane(Int4 m) {
+#if defined(__SSE2__)
+  return _mm_movemask_ps(_mm_castsi128_ps(reinterpret_cast<__m128i>(m))) != 0;
+#else
   return (m[0] | m[1] | m[2] | m[3]) != 0;
+#endif
 }
 
 /// std::fabs lane by lane: the sign bit cleared, so that −0 gives +0 as it does.
