@@ -87,9 +87,11 @@ class Packet {
         // A one-sided node's payload names its missing side (node.h).
         const bool hasFirst = payload != (belowFirst ? kBelowIsEmpty : kAboveIsEmpty);
         const bool hasSecond = payload != (belowFirst ? kAboveIsEmpty : kBelowIsEmpty);
-        const Int4 visitFirst = active & (tpHi >= t0) & (hasFirst ? -1 : 0);
-        const Int4 visitSecond = active & (tpLo <= t1) & (hasSecond ? -1 : 0);
-        const bool anyFirst = anyLane(visitFirst), anySecond = anyLane(visitSecond);
+        // A missing side's mask is never read: it is used only where its side is visited.
+        const Int4 visitFirst = active & (tpHi >= t0);
+        const Int4 visitSecond = active & (tpLo <= t1);
+        const bool anyFirst = hasFirst && anyLane(visitFirst);
+        const bool anySecond = hasSecond && anyLane(visitSecond);
         if (anyFirst) {
           if (anySecond) stack[top++] = {max4(t0, tpLo), t1, visitSecond, second};
           index = first;
