@@ -133,10 +133,11 @@ class Packet {
     bool found = false;
     for (std::uint32_t i = 0; i < n; i += 4) {
       const Group group = leafGroup(entries, tris_, i, n);
+      const GroupVertices vertices = gatherVertices(group);
       for (int k = 0; k < 4; ++k) {
         if (!active[k] || finished_[k]) continue;
         const LaneHit lane =
-            intersectWatertight4<AnyHit>(wr_[k], group, tMin_[k], best_[k], hit_[k].prim);
+            intersectWatertight4<AnyHit>(wr_[k], group, vertices, tMin_[k], best_[k], hit_[k].prim);
         if (lane.lane < 0) continue;
         hit_[k] = {lane.t, lane.u, lane.v, group.id[lane.lane]};
         best_[k] = lane.t;

@@ -92,19 +92,36 @@ template <bool AnyHit>
   return hit;
 }
 
-/// Tests the group against the ray with t in [tMin, tMax]: the lane whose hit precedes every other
-/// lane's and (tMax, idAtTMax), the closest hit so far (AnyHit: any lane with a hit in range).
-template <bool AnyHit>
-inline LaneHit intersectWatertight4(const WatertightRay& r, const Group& g, float tMin, float tMax,
-                                    std::uint32_t idAtTMax) {
-  if (r.inDouble) return intersectOneByOne<AnyHit>(r, g, tMin, tMax, idAtTMax);
+/// A group's vertices lane by lane, v[vertex][axis]: gathered once, so that a packet's four rays
+/// share the gather (36 loads into nine vectors) instead of repeating it each.
+struct GroupVertices {
+  Float4 v[3][3];
+};
+
+[[gnu::always_inline]] inline GroupVertices gatherVertices(const Group& g) {
   const Triangle* const* tri = g.tri;
+  GroupVertices gv;
+  for (int k = 0; k < 3; ++k) {
+    gv.v[0][k] = Float4{tri[0]->v0[k], tri[1]->v0[k], tri[2]->v0[k], tri[3]->v0[k]};
+    gv.v[1][k] = Float4{tri[0]->v1[k], tri[1]->v1[k], tri[2]->v1[k], tri[3]->v1[k]};
+    gv.v[2][k] = Float4{tri[0]->v2[k], tri[1]->v2[k], tri[2]->v2[k], tri[3]->v2[k]};
+  }
+  return gv;
+}
+
+/// Tests the group, whose vertices `gv` holds, against the ray with t in [tMin, tMax]: the lane
+/// whose hit precedes every other lane's and (tMax, idAtTMax), the closest hit so far (AnyHit: any
+/// lane with a hit in range).
+template <bool AnyHit>
+inline LaneHit intersectWatertight4(const WatertightRay& r, const Group& g, const GroupVertices& gv,
+                                    float tMin, float tMax, std::uint32_t idAtTMax) {
+  if (r.inDouble) return intersectOneByOne<AnyHit>(r, g, tMin, tMax, idAtTMax);
   Float4 a[3], b[3], c[3];
   const float org[3] = {r.org.x, r.org.y, r.org.z};
   for (int k = 0; k < 3; ++k) {
-    a[k] = Float4{tri[0]->v0[k], tri[1]->v0[k], tri[2]->v0[k], tri[3]->v0[k]} - org[k];
-    b[k] = Float4{tri[0]->v1[k], tri[1]->v1[k], tri[2]->v1[k], tri[3]->v1[k]} - org[k];
-    c[k] = Float4{tri[0]->v2[k], tri[1]->v2[k], tri[2]->v2[k], tri[3]->v2[k]} - org[k];
+    a[k] = gv.v[0][k] - org[k];
+    b[k] = gv.v[1][k] - org[k];
+    c[k] = gv.v[2][k] - org[k];
   }
   const Float4 ax = a[r.kx] - r.sx * a[r.kz], ay = a[r.ky] - r.sy * a[r.kz];
   const Float4 bx = b[r.kx] - r.sx * b[r.kz], by = b[r.ky] - r.sy * b[r.kz];
@@ -156,6 +173,14 @@ inline LaneHit intersectWatertight4(const WatertightRay& r, const Group& g, floa
     bestId = g.id[lane];
   }
   return hit;
+}
+
+/// The same for one ray, gathering the vertices itself.
+template <bool AnyHit>
+inline LaneHit intersectWatertight4(const WatertightRay& r, const Group& g, float tMin, float tMax,
+                                    std::uint32_t idAtTMax) {
+  if (r.inDouble) return intersectOneByOne<AnyHit>(r, g, tMin, tMax, idAtTMax);
+  return intersectWatertight4<AnyHit>(r, g, gatherVertices(g), tMin, tMax, idAtTMax);
 }
 
 }  // namespace kdt::detail
