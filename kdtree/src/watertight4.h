@@ -14,7 +14,7 @@
 #include <limits>
 
 #if defined(__SSE2__)
-#include <emmintrin.h>
+#include <xmmintrin.h>
 #endif
 
 #include "kdtree/kdtree.h"
@@ -31,7 +31,7 @@ using Int4 = std::int32_t __attribute__((vector_size(16)));
 /// and this test runs several times in every packet step and every four-wide test.
 inline bool anyLane(Int4 m) {
 #if defined(__SSE2__)
-  return _mm_movemask_ps(_mm_castsi128_ps(reinterpret_cast<__m128i>(m))) != 0;
+  return _mm_movemask_ps(reinterpret_cast<__m128>(m)) != 0;
 #else
   return (m[0] | m[1] | m[2] | m[3]) != 0;
 #endif
@@ -175,7 +175,8 @@ inline LaneHit intersectWatertight4(const WatertightRay& r, const Group& g, cons
   return hit;
 }
 
-/// The same for one ray, gathering the vertices itself.
+/// The same for one ray, gathering the vertices itself (not for a ray that goes to the scalar
+/// test anyway).
 template <bool AnyHit>
 inline LaneHit intersectWatertight4(const WatertightRay& r, const Group& g, float tMin, float tMax,
                                     std::uint32_t idAtTMax) {
